@@ -1,0 +1,36 @@
+# Thin wrapper: install dependencies, configure, build, then do the job.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+OVERTAKE := $(BUILD_DIR)/bin/overtake
+
+.PHONY: all deps configure build run test test-unit bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The main job: a short demo experiment that prints a table and writes figures.
+run: build
+	@bash scripts/demo.sh $(BUILD_DIR)
+
+# Every test: unit, cross-checks and the short SUMO integration runs.
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The fast default suite only.
+test-unit: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -L unit -j $(JOBS)
+
+bench: build
+	@bash scripts/bench.sh $(BUILD_DIR)
+
+clean:
+	@rm -rf $(BUILD_DIR)

@@ -1,0 +1,13 @@
+// overtake: the toolkit's command line.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"overtake: cooperative bidirectional overtaking MI-MPC toolkit"};
+  app.require_subcommand(1);
+  overtake::cli::AddSolveCommand(app);
+  overtake::cli::AddBackendsCommand(app);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}

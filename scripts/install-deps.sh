@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian package that overtake builds, tests, benchmarks and runs with.
+# Idempotent: quiet and fast when everything is already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # dense linear algebra: QP solver, problem data
+  libsuitesparse-dev     # sparse factorizations
+  coinor-libipopt-dev    # Ipopt: relaxation of the big-M MIQP (ipopt-round)
+  libnlopt-cxx-dev       # NLopt SLSQP: relaxation of the big-M MIQP (nlopt-round)
+  sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation
+  libbenchmark-dev       # Google Benchmark: latency suite
+  libgtest-dev libgmock-dev  # GoogleTest: tests
+  libtomlplusplus-dev    # TOML configs
+  nlohmann-json3-dev     # JSON instances, solutions, metrics
+  libcli11-dev           # the overtake command line
+  gnuplot-nox            # figures from CSV
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}" >&2
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

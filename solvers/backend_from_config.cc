@@ -1,0 +1,27 @@
+#include "solvers/backend_from_config.h"
+
+#include "solvers/registry.h"
+
+namespace overtake::solvers {
+
+std::unique_ptr<Backend> BackendFromConfig(config::Config& config, const std::string& backend_override) {
+  const std::string requested = backend_override.empty()
+                                    ? config.String("solver.backend", DefaultBackendName())
+                                    : backend_override;
+  const std::string name = CanonicalBackendName(requested);  // throws for an unknown name
+  config.Record("solver.backend", "\"" + name + "\"");
+  std::unique_ptr<Backend> chosen;
+  for (const BackendInfo& info : ListBackends()) {
+    const SettingValues values = config.Subtree("solver." + info.name);
+    std::unique_ptr<Backend> backend = Create(info.name, values);  // checks the table even when unused
+    if (info.name != name) continue;
+    chosen = std::move(backend);
+    for (const SettingDescription& s : info.settings) {
+      const auto it = values.find(s.name);
+      config.Record("solver." + name + "." + s.name, it == values.end() ? s.default_value : it->second);
+    }
+  }
+  return chosen;
+}
+
+}  // namespace overtake::solvers

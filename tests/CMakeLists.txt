@@ -1,0 +1,1 @@
+overtake_add_subdirectories()
