@@ -7,5 +7,6 @@ namespace overtake::cli {
 
 void AddSolveCommand(CLI::App& app);
 void AddBackendsCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);  // defined in overtake_sim_cli (sim/CMakeLists.txt)
 
 }  // namespace overtake::cli

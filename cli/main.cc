@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   overtake::cli::AddSolveCommand(app);
   overtake::cli::AddBackendsCommand(app);
+  overtake::cli::AddSimulateCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "config/config.h"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -107,7 +108,11 @@ int Config::Integer(const std::string& key, int fallback) {
   if (const Value* v = Find(key)) {
     const auto node = ParseValue(v->toml);
     if (!node || !node->get("v")->is_integer()) Fail(key, *v, "an integer");
-    result = static_cast<int>(*node->get("v")->value<std::int64_t>());
+    const std::int64_t wide = *node->get("v")->value<std::int64_t>();
+    if (wide < std::numeric_limits<int>::min() || wide > std::numeric_limits<int>::max())
+      Fail(key, *v, "an integer from " + std::to_string(std::numeric_limits<int>::min()) + " to " +
+                        std::to_string(std::numeric_limits<int>::max()));
+    result = static_cast<int>(wide);
   }
   resolved_[key] = std::to_string(result);
   return result;

@@ -111,6 +111,61 @@ Vehicle ReadVehicle(const json& value, const std::string& path) {
   return veh;
 }
 
+// SAX handler that follows the field path ("vehicles[0].s[3]") and records it, with the
+// offending token, when the parser reports an error.
+class FieldOfParseError : public nlohmann::json_sax<json> {
+ public:
+  std::string field, token;
+
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(number_integer_t) override { return Value(); }
+  bool number_unsigned(number_unsigned_t) override { return Value(); }
+  bool number_float(number_float_t, const string_t&) override { return Value(); }
+  bool string(string_t&) override { return Value(); }
+  bool binary(binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override { return Push(false); }
+  bool key(string_t& name) override {
+    frames_.back().key = name;
+    return true;
+  }
+  bool end_object() override { return Pop(); }
+  bool start_array(std::size_t) override { return Push(true); }
+  bool end_array() override { return Pop(); }
+  bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception&) override {
+    for (const Frame& f : frames_) {
+      if (f.array) {
+        field.append("[").append(std::to_string(f.index)).append("]");
+      } else {
+        if (!field.empty()) field.append(".");
+        field.append(f.key);
+      }
+    }
+    token = last_token;
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;  // next element of an array
+    std::string key;        // current key of an object
+  };
+  bool Value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  bool Push(bool array) {
+    frames_.push_back({array, 0, ""});
+    return true;
+  }
+  bool Pop() {
+    frames_.pop_back();
+    return Value();
+  }
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 void ValidateInstance(const Instance& in) {
@@ -189,6 +244,12 @@ Instance ParseInstance(std::string_view text) {
   json value;
   try {
     value = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    // A literal like 1e999 overflows to infinity: the parser rejects it (exception 406)
+    // before a DOM exists, so find the field it belongs to with a second, path-tracking pass.
+    FieldOfParseError where;
+    json::sax_parse(text, &where);
+    Fail(where.field.empty() ? "instance" : where.field, "a finite number", where.token + " (out of range)");
   } catch (const json::exception& e) {
     throw InstanceError(std::string("malformed JSON: ") + e.what());
   }

@@ -13,9 +13,11 @@ std::unique_ptr<Backend> BackendFromConfig(config::Config& config, const std::st
   std::unique_ptr<Backend> chosen;
   for (const BackendInfo& info : ListBackends()) {
     const SettingValues values = config.Subtree("solver." + info.name);
-    std::unique_ptr<Backend> backend = Create(info.name, values);  // checks the table even when unused
-    if (info.name != name) continue;
-    chosen = std::move(backend);
+    if (info.name != name) {
+      if (!values.empty()) (void)Create(info.name, values);  // an unused table is still checked
+      continue;
+    }
+    chosen = Create(info.name, values);
     for (const SettingDescription& s : info.settings) {
       const auto it = values.find(s.name);
       config.Record("solver." + name + "." + s.name, it == values.end() ? s.default_value : it->second);

@@ -3,14 +3,27 @@
 #include <algorithm>
 #include <cctype>
 
+#include "solvers/bnb/bnb_backend.h"
+#include "solvers/enumeration/enum_backend.h"
 #include "solvers/registry_entry.h"
+#include "solvers/rounding/ipopt_round_backend.h"
+#include "solvers/rounding/nlopt_round_backend.h"
 
 namespace overtake::solvers {
 namespace {
 
 // Every backend of the project, fastest exact one first.
 const std::vector<RegistryEntry>& Entries() {
-  static const std::vector<RegistryEntry> entries = {};
+  static const std::vector<RegistryEntry> entries = {
+      MakeEntry<bnb::BnbBackend>("bnb", "exact",
+                                 "branch-and-bound over lanes and gaps, active-set QP relaxations"),
+      MakeEntry<enumeration::EnumBackend>("enum", "exact when max_switches >= horizon",
+                                          "lane sequences with at most max_switches switches, sides by B&B"),
+      MakeEntry<rounding::IpoptRoundBackend>("ipopt-round", "heuristic",
+                                             "big-M relaxation by Ipopt, rounding, active-set QP polish, repair"),
+      MakeEntry<rounding::NloptRoundBackend>("nlopt-round", "heuristic",
+                                             "big-M relaxation by NLopt SLSQP, rounding, active-set QP polish, repair"),
+  };
   return entries;
 }
 

@@ -18,9 +18,17 @@ Overloaded(F...) -> Overloaded<F...>;
 
 std::string SettingField::ValueText() const {
   return std::visit(Overloaded{[](double* x) {
+                                 // The plain 6-digit form when it reads back exactly, else the
+                                 // shortest text that does (so resolved configs are lossless).
                                  std::ostringstream out;
                                  out << *x;
-                                 return out.str();
+                                 const std::string plain = out.str();
+                                 double back = 0.0;
+                                 const auto read = std::from_chars(plain.data(), plain.data() + plain.size(), back);
+                                 if ((read.ec == std::errc() && back == *x) || !std::isfinite(*x)) return plain;
+                                 char buffer[32];
+                                 const auto end = std::to_chars(buffer, buffer + sizeof buffer, *x).ptr;
+                                 return std::string(buffer, end);
                                },
                                [](int* x) { return std::to_string(*x); },
                                [](bool* x) { return std::string(*x ? "true" : "false"); }},

@@ -76,6 +76,7 @@ void SetOptions(Ipopt::OptionsList& options, const IpoptQpSettings& settings) {
   options.SetStringValue("sb", "yes");  // no banner
   options.SetNumericValue("tol", settings.tolerance);
   options.SetIntegerValue("max_iter", settings.max_iterations);
+  options.SetNumericValue("bound_relax_factor", settings.bound_relax_factor);
   options.SetNumericValue("max_cpu_time", settings.max_cpu_time);
   // A QP's derivatives are constant: Ipopt evaluates them once.
   options.SetStringValue("hessian_constant", "yes");
@@ -91,6 +92,7 @@ bool IpoptQpSettings::IsValid(std::string* why) const {
   if (!(max_cpu_time > 0.0)) return *why = "max_cpu_time must be > 0", false;
   if (!(max_wall_time > 0.0)) return *why = "max_wall_time must be > 0", false;
   if (print_level < 0 || print_level > 12) return *why = "print_level must be in 0..12", false;
+  if (!(bound_relax_factor >= 0.0)) return *why = "bound_relax_factor must be >= 0", false;
   return true;
 }
 

@@ -18,6 +18,7 @@ struct IpoptQpSettings {
   double max_cpu_time = 60.0;       // Ipopt `max_cpu_time`, s of CPU time
   double max_wall_time = 60.0;      // s of wall time, checked by us in every iteration (3.11 has no option)
   int print_level = 0;              // Ipopt `print_level`: 0 silent .. 12 verbose
+  double bound_relax_factor = 1e-8; // Ipopt `bound_relax_factor`: bounds relaxed by this (relative); 0 = exact bounds
   bool IsValid(std::string* why) const;
 };
 

@@ -1,0 +1,62 @@
+// overtake simulate --config FILE [--set key=value ...] --out DIR
+//                   [--dump-instances DIR2 [--dump-every N]] [--quiet]
+// One closed-loop SUMO run (docs/simulation.md); prints the metrics.json text on stdout.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "config/config.h"
+#include "sim/run.h"
+
+namespace overtake::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string out;
+  std::string dump_instances;
+  int dump_every = 1;
+  bool quiet = false;
+};
+
+int RunSimulate(const SimulateArgs& args) {
+  try {
+    config::Config config = args.config_file.empty() ? config::Config() : config::Config::FromFile(args.config_file);
+    for (const std::string& s : args.sets) config.Set(s);
+    if (args.dump_every < 1) throw config::ConfigError("--dump-every: must be >= 1");
+    sim::RunOptions options;
+    options.out = args.out;
+    options.dump_instances = args.dump_instances;
+    options.dump_every = args.dump_every;
+    options.progress = !args.quiet;
+    const sim::RunSummary summary = sim::RunSimulation(config, options);
+    std::cout << summary.metrics_json << std::flush;
+    std::cerr << "simulate: " << summary.simulated_s << " s simulated in " << summary.wall_s
+              << " s wall (real-time factor " << (summary.wall_s > 0 ? summary.simulated_s / summary.wall_s : 0.0)
+              << "x); results in " << args.out << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "\novertake simulate: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run one closed-loop SUMO simulation; metrics.json on stdout");
+  cmd->add_option("--config", args->config_file, "TOML run configuration")->check(CLI::ExistingFile);
+  cmd->add_option("--set", args->sets, "Override a config key: a.b=value (repeatable)")->allow_extra_args(false);
+  cmd->add_option("--out", args->out, "Run folder for the results")->required();
+  cmd->add_option("--dump-instances", args->dump_instances, "Write the MPC instances (overtake-miqp/1) to this folder");
+  cmd->add_option("--dump-every", args->dump_every, "With --dump-instances: every N-th instance (default 1)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->callback([args] { std::exit(RunSimulate(*args)); });
+}
+
+}  // namespace overtake::cli

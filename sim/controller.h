@@ -1,0 +1,52 @@
+// The MI-MPC controller of every CAV: owns the backend and, per CAV, the previous plan
+// (shifted one step, it is the next period's warm start). The sim loop only calls Decide.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "formulation/instance.h"
+#include "formulation/plan.h"
+#include "sim/settings.h"
+#include "solvers/backend.h"
+#include "solvers/solution.h"
+
+namespace overtake::sim {
+
+struct Decision {
+  double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
+  int target_lane = 0;        // lane for the period (D(1)), in the CAV's frame
+  bool fallback = false;      // the backend returned no plan; the fallback decided
+  solvers::Solution solution;
+};
+
+// The documented fallback when a solve returns no plan:
+//   speed: brake at the fallback rate b, u = max(0, v0 - b Ts);
+//   lane: in the own lane stay; in the oncoming lane return at once when every own-lane
+//   vehicle leaves a bumper gap >= fallback_return_gap at the CAV's side
+//   (ŝp(0) - Lp - s0 >= gap ahead, s0 - Le - ŝp(0) >= gap behind), else stay and brake.
+Decision FallbackDecision(const formulation::Instance& instance, const ControlSettings& settings);
+
+// The previous plan shifted by one period: u(2..H), u(H) repeated; the same for lanes.
+formulation::Plan ShiftPlan(const formulation::Plan& plan);
+
+class Controller {
+ public:
+  Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings);
+
+  // Solves the CAV's instance (time limit, warm start) and returns u(1), D(1); on no plan,
+  // the fallback (and the CAV's previous plan is dropped).
+  Decision Decide(const std::string& cav, const formulation::Instance& instance);
+  // Forgets a CAV that left the road.
+  void Forget(const std::string& cav) { previous_.erase(cav); }
+
+  std::string_view backend_name() const { return backend_->name(); }
+
+ private:
+  std::unique_ptr<solvers::Backend> backend_;
+  ControlSettings settings_;
+  std::map<std::string, formulation::Plan> previous_;
+};
+
+}  // namespace overtake::sim

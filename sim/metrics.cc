@@ -1,0 +1,125 @@
+#include "sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace overtake::sim {
+
+SampleStats ComputeStats(std::vector<double> x) {
+  SampleStats s;
+  s.count = static_cast<int>(x.size());
+  if (x.empty()) return s;
+  std::sort(x.begin(), x.end());
+  double sum = 0;
+  for (double v : x) sum += v;
+  s.mean = sum / x.size();
+  double var = 0;
+  for (double v : x) var += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(var / x.size());
+  auto rank = [&](double q) { return x[std::max<size_t>(1, static_cast<size_t>(std::ceil(q * x.size()))) - 1]; };
+  s.p50 = rank(0.50);
+  s.p99 = rank(0.99);
+  s.max = x.back();
+  return s;
+}
+
+void Metrics::OnStep(double time, const Scene& scene) {
+  if (!Measuring(time)) return;
+  for (const VehicleState& v : scene) {
+    if (v.cav) {
+      cav_speed_sum_ += v.speed;
+      ++cav_samples_;
+      cavs_.insert(v.id);
+    } else {
+      hdv_speed_sum_ += v.speed;
+      ++hdv_samples_;
+      hdvs_.insert(v.id);
+    }
+  }
+}
+
+void Metrics::OnArrived(double time, int dir) {
+  if (Measuring(time)) ++arrived_[dir];
+}
+
+void Metrics::OnSolve(const std::string& backend, double ms, bool fallback, bool measured) {
+  solve_ms_[backend].push_back(ms);
+  ++solves_;
+  if (fallback) {
+    ++fallbacks_;
+    if (measured) ++fallbacks_measured_;
+  }
+}
+
+nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const CollisionLog& collisions) const {
+  nlohmann::json j;
+  const double measured = std::max(0.0, duration_ - warmup_);
+  j["sim_duration_s"] = duration_;
+  j["warmup_s"] = warmup_;
+  j["measured_s"] = measured;
+  j["cavs"] = cavs_.size();
+  j["hdvs"] = hdvs_.size();
+  int n = 0, ok = 0, unfinished = 0;
+  double in_oncoming = 0, min_gap = INFINITY;
+  std::map<std::string, int> outcomes;
+  for (const Attempt& a : attempts) {
+    if (!Measuring(a.start)) continue;
+    ++n;
+    ok += a.success;
+    unfinished += a.outcome == "unfinished";
+    ++outcomes[a.outcome];
+    in_oncoming += a.end - a.start;
+    min_gap = std::min(min_gap, a.min_gap_oncoming);
+  }
+  j["attempts"] = n;
+  j["successes"] = ok;
+  j["failed_attempts"] = n - ok;
+  j["attempt_outcomes"] = outcomes;
+  const double ncav = static_cast<double>(cavs_.size());
+  j["attempts_per_cav"] = ncav > 0 ? n / ncav : 0.0;
+  j["successes_per_cav"] = ncav > 0 ? ok / ncav : 0.0;
+  j["success_ratio"] = n > 0 ? static_cast<double>(ok) / n : 0.0;
+  j["min_gap_oncoming_m"] = std::isfinite(min_gap) ? nlohmann::json(min_gap) : nlohmann::json(nullptr);
+  j["time_in_oncoming_s"] = in_oncoming;
+  j["mean_time_per_attempt_s"] = n > 0 ? in_oncoming / n : 0.0;
+  int cav = 0, by_sumo = 0, by_geo = 0;
+  std::map<std::string, int> involved;
+  for (const Collision& c : collisions.all()) {
+    cav += c.involves_cav();
+    (c.source == "sumo" ? by_sumo : by_geo)++;
+    ++involved[c.Involved()];
+  }
+  for (const char* k : {"cav-cav", "cav-hdv", "hdv-hdv"}) involved.emplace(k, 0);
+  j["cav_collisions"] = cav;
+  j["collisions_total"] = collisions.all().size();
+  j["collisions_by_involved"] = involved;
+  j["collisions_by_source"] = {{"sumo", by_sumo}, {"geometric", by_geo}};
+  j["mean_speed_cav"] = cav_samples_ > 0 ? cav_speed_sum_ / cav_samples_ : 0.0;
+  j["mean_speed_hdv"] = hdv_samples_ > 0 ? hdv_speed_sum_ / hdv_samples_ : 0.0;
+  const double hours = measured / 3600.0;
+  j["throughput_per_hour"] = {{"ab", hours > 0 ? arrived_[0] / hours : 0.0},
+                              {"ba", hours > 0 ? arrived_[1] / hours : 0.0},
+                              {"total", hours > 0 ? (arrived_[0] + arrived_[1]) / hours : 0.0}};
+  j["arrived"] = {{"ab", arrived_[0]}, {"ba", arrived_[1]}};
+  j["teleports"] = teleports_;
+  j["solves"] = solves_;
+  j["fallbacks"] = fallbacks_;
+  j["fallbacks_measured"] = fallbacks_measured_;
+  return j;
+}
+
+nlohmann::json Metrics::TimingJson(double wall_s, double simulated_s) const {
+  nlohmann::json j;
+  j["wall_s"] = wall_s;
+  j["simulated_s"] = simulated_s;
+  j["real_time_factor"] = wall_s > 0 ? simulated_s / wall_s : 0.0;
+  nlohmann::json per = nlohmann::json::object();
+  for (const auto& [backend, ms] : solve_ms_) {
+    const SampleStats s = ComputeStats(ms);
+    per[backend] = {{"count", s.count}, {"mean", s.mean}, {"std", s.std}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}};
+  }
+  j["solve_ms"] = per;
+  return j;
+}
+
+}  // namespace overtake::sim

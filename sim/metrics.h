@@ -1,0 +1,51 @@
+// The run's metrics (deterministic: metrics.json) and its machine-dependent timing (timing.json).
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/collisions.h"
+#include "sim/events.h"
+#include "sim/scene.h"
+
+namespace overtake::sim {
+
+struct SampleStats {
+  int count = 0;
+  double mean = 0, std = 0, p50 = 0, p99 = 0, max = 0;
+};
+// mean, population std, nearest-rank percentiles p50 / p99 (value at rank ceil(q n)), max.
+SampleStats ComputeStats(std::vector<double> samples);
+
+class Metrics {
+ public:
+  Metrics(double warmup, double duration, double step) : warmup_(warmup), duration_(duration), step_(step) {}
+
+  bool Measuring(double time) const { return time >= warmup_ - 1e-9; }
+  // Per step: time-mean speeds of CAVs and HDVs and the vehicles seen in the measured window.
+  void OnStep(double time, const Scene& scene);
+  void OnArrived(double time, int dir);
+  void OnTeleports(int count) { teleports_ += count; }
+  void OnSolve(const std::string& backend, double ms, bool fallback, bool measured);
+
+  // metrics.json: attempts (started in the measured window), success ratio, collisions
+  // (whole run), speeds, throughput, teleports and fallbacks (whole run).
+  nlohmann::json MetricsJson(const std::vector<Attempt>& attempts, const CollisionLog& collisions) const;
+  // timing.json: wall time, real-time factor and solve-time statistics per backend.
+  nlohmann::json TimingJson(double wall_s, double simulated_s) const;
+
+ private:
+  double warmup_, duration_, step_;
+  double cav_speed_sum_ = 0, hdv_speed_sum_ = 0;
+  long cav_samples_ = 0, hdv_samples_ = 0;
+  std::set<std::string> cavs_, hdvs_;
+  int arrived_[2] = {0, 0};
+  int teleports_ = 0, fallbacks_ = 0, fallbacks_measured_ = 0, solves_ = 0;
+  std::map<std::string, std::vector<double>> solve_ms_;
+};
+
+}  // namespace overtake::sim

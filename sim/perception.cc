@@ -1,0 +1,81 @@
+#include "sim/perception.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace overtake::sim {
+
+Mode ModeFromString(const std::string& mode) {
+  if (mode == "single") return Mode::kSingle;
+  if (mode == "cooperative") return Mode::kCooperative;
+  if (mode == "global") return Mode::kGlobal;
+  throw std::invalid_argument("cav.mode: unknown mode \"" + mode + "\"");
+}
+
+namespace {
+
+ChannelSettings MakeChannel(const SimulationSettings& s) {
+  ChannelSettings c;
+  c.range = s.cav.comm_range;
+  c.delay_periods = static_cast<int>(std::lround(s.cav.v2v_delay / s.control.period));
+  c.loss = s.cav.v2v_loss;
+  return c;
+}
+
+}  // namespace
+
+Perception::Perception(const SimulationSettings& settings, std::uint64_t seed)
+    : settings_(settings), mode_(ModeFromString(settings.cav.mode)), channel_(MakeChannel(settings), seed) {
+  sensor_.range = settings.cav.sensor_range;
+  sensor_.lane_width = settings.road.lane_width;
+  sensor_.half_width = settings.cav.half_width;
+  sensor_.max_observed = settings.cav.max_observed;
+  sensor_.adjacent_follower = settings.cav.sense_adjacent_follower;
+}
+
+void Perception::Sense(double time, const Scene& scene) {
+  const int memory = settings_.cav.memory;
+  if (mode_ == Mode::kGlobal) {
+    for (const VehicleState& v : scene) global_.Observe(time, v, memory);
+    global_.Expire(time, 0.0);
+    return;
+  }
+  std::vector<Message> messages;
+  for (const VehicleState& cav : scene) {
+    if (!cav.cav) continue;
+    TrackStore& store = stores_[cav.id];
+    for (int i : ObservedSet(cav, scene, sensor_, settings_.road.length)) store.Observe(time, scene[i], memory);
+    store.Expire(time, settings_.cav.track_timeout);
+    if (mode_ == Mode::kCooperative) {
+      Message m;
+      m.sender = cav.id;
+      m.time = time;
+      m.sender_x = cav.x;
+      m.tracks = store.ObservedAt(time);
+      // The sender knows its own state exactly; its memory is its own speed history.
+      self_.Observe(time, cav, memory);
+      m.tracks.push_back(self_.tracks().at(cav.id));
+      messages.push_back(std::move(m));
+    }
+  }
+  if (mode_ == Mode::kCooperative) {
+    self_.Expire(time, 0.0);
+    channel_.Broadcast(std::move(messages));
+  }
+}
+
+std::vector<Track> Perception::Known(const VehicleState& cav, double time) {
+  if (mode_ == Mode::kGlobal) {
+    std::vector<Track> out;
+    for (const auto& [id, t] : global_.tracks())
+      if (id != cav.id) out.push_back(t);
+    return out;
+  }
+  // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.
+  std::vector<Track> own;
+  for (const auto& [id, t] : stores_[cav.id].tracks()) own.push_back(t);
+  if (mode_ == Mode::kSingle) return MergeKnown(cav.id, own, {}, time);
+  return MergeKnown(cav.id, own, channel_.Deliver(cav.id, cav.x), time);
+}
+
+}  // namespace overtake::sim

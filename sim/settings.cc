@@ -1,0 +1,114 @@
+#include "sim/settings.h"
+
+#include <cmath>
+
+namespace overtake::sim {
+
+bool SimulationSettings::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(road.length > 100)) return fail("road.length: must be > 100 m");
+  if (!(road.speed_limit > 0)) return fail("road.speed_limit: must be > 0");
+  if (!(road.lane_width > 0)) return fail("road.lane_width: must be > 0");
+  if (!(run.duration > 0)) return fail("sim.duration: must be > 0");
+  if (!(run.warmup >= 0)) return fail("sim.warmup: must be >= 0");
+  if (!(run.step > 0 && run.step <= control.period)) return fail("sim.step: must be in (0, control.period]");
+  {
+    const double r = control.period / run.step;
+    if (std::fabs(r - std::round(r)) > 1e-9) return fail("control.period: must be a multiple of sim.step");
+  }
+  if (!(traffic.flow >= 0)) return fail("traffic.flow: must be >= 0");
+  if (!(traffic.penetration >= 0 && traffic.penetration <= 1)) return fail("traffic.penetration: must be in [0, 1]");
+  if (!(traffic.hdv_speed > 0)) return fail("traffic.hdv_speed: must be > 0");
+  if (!(traffic.hdv_sigma >= 0 && traffic.hdv_sigma <= 1)) return fail("traffic.hdv_sigma: must be in [0, 1]");
+  if (cav.mode != "single" && cav.mode != "cooperative" && cav.mode != "global")
+    return fail("cav.mode: must be single, cooperative or global, got \"" + cav.mode + "\"");
+  if (!(cav.sensor_range > 0)) return fail("cav.sensor_range: must be > 0");
+  if (!(cav.half_width > 0)) return fail("cav.half_width: must be > 0");
+  if (cav.max_observed < 1) return fail("cav.max_observed: must be >= 1");
+  if (!(cav.comm_range >= 0)) return fail("cav.comm_range: must be >= 0");
+  if (!(cav.v2v_delay >= 0)) return fail("cav.v2v_delay: must be >= 0");
+  if (!(cav.v2v_loss >= 0 && cav.v2v_loss <= 1)) return fail("cav.v2v_loss: must be in [0, 1]");
+  if (cav.memory < 1) return fail("cav.memory: must be >= 1");
+  if (cav.accel_horizon < 0) return fail("cav.accel_horizon: must be >= 0");
+  if (!(cav.length > 0)) return fail("cav.length: must be > 0");
+  if (control.horizon < 1) return fail("control.horizon: must be >= 1");
+  if (!(control.period > 0)) return fail("control.period: must be > 0");
+  if (!(control.limits.v_max > 0)) return fail("control.v_max: must be > 0");
+  if (!(control.limits.a_max > 0)) return fail("control.a_max: must be > 0");
+  if (!(control.limits.a_min < 0)) return fail("control.a_min: must be < 0");
+  if (!(control.time_limit_ms > 0)) return fail("control.time_limit_ms: must be > 0");
+  if (!(control.fallback_decel > 0)) return fail("control.fallback_decel: must be > 0");
+  if (output.dump_every < 1) return fail("dump_every: must be >= 1");
+  return true;
+}
+
+SimulationSettings SettingsFromConfig(config::Config& c) {
+  SimulationSettings s;
+  RoadSettings& r = s.road;
+  r.length = c.Number("road.length", r.length);
+  r.speed_limit = c.Number("road.speed_limit", r.speed_limit);
+  r.lane_width = c.Number("road.lane_width", r.lane_width);
+
+  RunSettings& run = s.run;
+  run.duration = c.Number("sim.duration", run.duration);
+  run.warmup = c.Number("sim.warmup", run.warmup);
+  run.step = c.Number("sim.step", run.step);
+  run.seed = static_cast<std::uint64_t>(c.Integer("sim.seed", static_cast<int>(run.seed)));
+  run.trajectory_interval = c.Number("sim.trajectory_interval", run.trajectory_interval);
+  run.time_to_teleport = c.Number("sim.time_to_teleport", run.time_to_teleport);
+  run.collision_action = c.String("sim.collision_action", run.collision_action);
+  run.progress_interval = c.Number("sim.progress_interval", run.progress_interval);
+
+  TrafficSettings& t = s.traffic;
+  t.flow = c.Number("traffic.flow", t.flow);
+  t.penetration = c.Number("traffic.penetration", t.penetration);
+  t.hdv_speed = c.Number("traffic.hdv_speed", t.hdv_speed);
+  t.hdv_speed_dev = c.Number("traffic.hdv_speed_dev", t.hdv_speed_dev);
+  t.hdv_sigma = c.Number("traffic.hdv_sigma", t.hdv_sigma);
+  t.hdv_sigma_step = c.Number("traffic.hdv_sigma_step", t.hdv_sigma_step);
+  t.hdv_calibration = c.Number("traffic.hdv_calibration", t.hdv_calibration);
+  t.hdv_opposite_overtaking = c.Boolean("traffic.hdv_opposite_overtaking", t.hdv_opposite_overtaking);
+  t.scenario = c.StringList("traffic.scenario", t.scenario);
+
+  CavSettings& v = s.cav;
+  v.mode = c.String("cav.mode", v.mode);
+  v.sensor_range = c.Number("cav.sensor_range", v.sensor_range);
+  v.half_width = c.Number("cav.half_width", v.half_width);
+  v.max_observed = c.Integer("cav.max_observed", v.max_observed);
+  v.sense_adjacent_follower = c.Boolean("cav.sense_adjacent_follower", v.sense_adjacent_follower);
+  v.comm_range = c.Number("cav.comm_range", v.comm_range);
+  v.v2v_delay = c.Number("cav.v2v_delay", v.v2v_delay);
+  v.v2v_loss = c.Number("cav.v2v_loss", v.v2v_loss);
+  v.memory = c.Integer("cav.memory", v.memory);
+  v.accel_horizon = c.Integer("cav.accel_horizon", v.accel_horizon);
+  v.length = c.Number("cav.length", v.length);
+  v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
+
+  ControlSettings& k = s.control;
+  k.horizon = c.Integer("control.horizon", k.horizon);
+  k.period = c.Number("control.period", k.period);
+  k.limits.v_max = c.Number("control.v_max", k.limits.v_max);
+  k.limits.a_max = c.Number("control.a_max", k.limits.a_max);
+  k.limits.a_min = c.Number("control.a_min", k.limits.a_min);
+  k.weights.speed = c.Number("control.weights.speed", k.weights.speed);
+  k.weights.lane = c.Number("control.weights.lane", k.weights.lane);
+  k.weights.smooth = c.Number("control.weights.smooth", k.weights.smooth);
+  k.margins.nominal = c.Number("control.margins.nominal", k.margins.nominal);
+  k.margins.velocity = c.Number("control.margins.velocity", k.margins.velocity);
+  k.margins.accel = c.Number("control.margins.accel", k.margins.accel);
+  k.margins.lane = c.Number("control.margins.lane", k.margins.lane);
+  k.time_limit_ms = c.Number("control.time_limit_ms", k.time_limit_ms);
+  k.fallback_decel = c.Number("control.fallback_decel", k.fallback_decel);
+  k.fallback_return_gap = c.Number("control.fallback_return_gap", k.fallback_return_gap);
+  k.road_end_wall = c.Boolean("control.road_end_wall", k.road_end_wall);
+  k.warm_start = c.Boolean("control.warm_start", k.warm_start);
+
+  std::string why;
+  if (!s.IsValid(&why)) throw config::ConfigError(why);
+  return s;
+}
+
+}  // namespace overtake::sim

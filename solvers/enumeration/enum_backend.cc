@@ -1,0 +1,82 @@
+#include "solvers/enumeration/enum_backend.h"
+
+#include "formulation/feasibility.h"
+#include "formulation/reachable_set.h"
+#include "solvers/enumeration/lane_sequences.h"
+#include "solvers/enumeration/side_search.h"
+
+namespace overtake::solvers::enumeration {
+
+std::vector<SettingField> EnumSettings::Fields() {
+  return {
+      {"max_switches", "lane switches allowed per horizon (>= horizon: every sequence, exact)", &max_switches},
+      {"time_limit_ms", "wall-time limit of one solve, ms", &time_limit_ms},
+      {"absolute_gap", "absolute optimality gap tolerance", &absolute_gap},
+      {"relative_gap", "relative optimality gap tolerance", &relative_gap},
+  };
+}
+
+bool EnumSettings::IsValid(std::string* why) const {
+  if (max_switches < 0) return *why = "max_switches: expected an integer >= 0", false;
+  if (!(time_limit_ms > 0)) return *why = "time_limit_ms: expected a number > 0", false;
+  if (!(absolute_gap >= 0)) return *why = "absolute_gap: expected a number >= 0", false;
+  if (!(relative_gap >= 0)) return *why = "relative_gap: expected a number >= 0", false;
+  return true;
+}
+
+Solution EnumBackend::SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
+                                     const Deadline& deadline) {
+  Solution out;
+  out.message.clear();
+  const bool all_sequences = IsExact(instance);
+  out.exact = all_sequences;
+  const formulation::ReachableSet reachable = formulation::ComputeReachableSet(instance);
+  if (reachable.empty) {
+    out.status = Status::kInfeasible;  // proven for every sequence alike
+    out.message = "no speed profile satisfies (C1)-(C2): v0 + A_min Ts > v_max";
+    return out;
+  }
+  Incumbent incumbent;
+  if (options.warm_start != nullptr && formulation::CheckFeasibility(instance, *options.warm_start).feasible) {
+    incumbent.found = true;
+    incumbent.plan = *options.warm_start;
+    incumbent.objective = formulation::Objective(instance, incumbent.plan);
+  }
+  SideSearch search(instance, reachable);
+  SideSearchStats stats;
+  bool stopped = false;
+  for (const std::vector<int>& lanes : LaneSequences(instance.horizon, instance.ego.lane, settings_.max_switches)) {
+    if (deadline.Expired()) {
+      stopped = true;
+      break;
+    }
+    search.Solve(lanes, settings_.absolute_gap, settings_.relative_gap, deadline, &incumbent, &stats);
+  }
+  stopped = stopped || stats.stopped;
+  out.nodes = stats.nodes;
+  const bool proven = all_sequences && !stopped && !stats.uncertain;
+  if (incumbent.found) {
+    out.plan = incumbent.plan;
+    out.objective = incumbent.objective;
+    out.status = proven ? Status::kOptimal : Status::kFeasible;
+    if (proven) out.bound = std::min(incumbent.objective, stats.least_open_bound);
+    if (stopped) out.message = "stopped by the time limit; optimality not proven";
+    else if (!all_sequences) out.message = "searched only sequences with at most " +
+                                           std::to_string(settings_.max_switches) + " lane switches";
+  } else if (proven) {
+    out.status = Status::kInfeasible;
+    out.message = "every lane sequence was proven infeasible";
+  } else if (stopped) {
+    out.status = Status::kTimeLimit;
+    out.message = "stopped by the time limit before any feasible plan was found";
+  } else if (stats.uncertain) {
+    out.status = Status::kError;
+    out.message = "a QP failed; infeasibility not proven";
+  } else {
+    out.status = Status::kNoSolution;
+    out.message = "no plan with at most " + std::to_string(settings_.max_switches) + " lane switches";
+  }
+  return out;
+}
+
+}  // namespace overtake::solvers::enumeration

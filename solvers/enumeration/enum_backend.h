@@ -1,0 +1,44 @@
+// Backend `enum`: every lane sequence with at most `max_switches` switches, each solved
+// exactly over u and the disjunction sides (side_search.h). Exact only when every sequence
+// of {0,1}^H is covered (max_switches >= H); otherwise its plans are `feasible`, exact false.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solvers/backend.h"
+#include "solvers/settings.h"
+
+namespace overtake::solvers::enumeration {
+
+struct EnumSettings {
+  int max_switches = 2;          // lane switches allowed per horizon (>= H: all 2^H sequences, exact)
+  double time_limit_ms = 500.0;  // wall-time limit of one solve, ms
+  double absolute_gap = 1e-6;    // prune when bound >= incumbent - max(absolute_gap,
+  double relative_gap = 1e-6;    //   relative_gap |incumbent|)
+
+  std::vector<SettingField> Fields();
+  bool IsValid(std::string* why) const;
+};
+
+class EnumBackend final : public Backend {
+ public:
+  using Settings = EnumSettings;
+  explicit EnumBackend(const Settings& settings) : settings_(settings) {}
+
+  std::string_view name() const override { return "enum"; }
+  bool IsExact(const formulation::Instance& instance) const override {
+    return settings_.max_switches >= instance.horizon;
+  }
+
+ protected:
+  double TimeLimitMs() const override { return settings_.time_limit_ms; }
+
+ private:
+  Solution SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
+                          const Deadline& deadline) override;
+
+  Settings settings_;
+};
+
+}  // namespace overtake::solvers::enumeration

@@ -1,0 +1,378 @@
+// Unit tests of the relaxation-rounding pipeline and its two backends: statuses, the
+// relaxation bound against the exact optimum, each repair step (through fake engines),
+// and failure handling (iteration limit 1, time limit ~0, NaN, exceptions in settings).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "formulation/big_m.h"
+#include "formulation/feasibility.h"
+#include "formulation/reachable_set.h"
+#include "solvers/nlp/ipopt_qp.h"
+#include "solvers/registry.h"
+#include "solvers/rounding/ipopt_relaxation.h"
+#include "solvers/rounding/nlopt_relaxation.h"
+#include "solvers/rounding/relaxation_rounding.h"
+#include "tests/support/random_instance.h"
+#include "tests/support/scenes.h"
+
+namespace overtake::rounding {
+namespace {
+
+using formulation::Instance;
+using solvers::Status;
+namespace ts = overtake::test_support;
+
+const std::vector<std::string> kBackends = {"ipopt-round", "nlopt-round"};
+
+double Tolerance(double optimum) { return 1e-6 + 1e-6 * std::abs(optimum); }
+
+// The exact reference: bnb (registered by the lead).
+solvers::Solution Exact(const Instance& instance) {
+  return solvers::Create("bnb", {{"time_limit_ms", "20000"}})->Solve(instance);
+}
+
+// Checks what every solve of a rounding backend must satisfy, against the exact result.
+void ExpectHonest(const solvers::Solution& s, const solvers::Solution& exact, const Instance& instance,
+                  const std::string& what) {
+  SCOPED_TRACE(what + ": " + s.BriefReport());
+  EXPECT_FALSE(s.exact);
+  EXPECT_NE(s.status, Status::kInfeasible) << "a heuristic never claims infeasibility";
+  EXPECT_NE(s.status, Status::kOptimal);
+  EXPECT_NE(s.status, Status::kError);
+  if (solvers::HasPlan(s.status)) {
+    EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
+    if (s.bound) {
+      EXPECT_LE(*s.bound, s.objective + Tolerance(s.objective));
+    }
+  }
+  if (exact.status == Status::kOptimal && s.bound) {
+    EXPECT_LE(*s.bound, exact.objective + Tolerance(exact.objective));
+  }
+  if (exact.status == Status::kInfeasible) {
+    EXPECT_FALSE(solvers::HasPlan(s.status));
+  }
+  if (exact.status == Status::kOptimal && solvers::HasPlan(s.status)) {
+    EXPECT_GE(s.objective, exact.objective - Tolerance(exact.objective));
+  }
+}
+
+TEST(RoundingBackends, AreRegisteredCaseInsensitivelyAndHeuristic) {
+  for (const char* name : {"ipopt-round", "IPOPT-Round", "nlopt-round", "NLOPT-ROUND"}) {
+    auto backend = solvers::Create(name);
+    ASSERT_NE(backend, nullptr);
+    EXPECT_FALSE(backend->IsExact(ts::EmptyRoad()));
+  }
+  EXPECT_EQ(solvers::CanonicalBackendName("Ipopt-Round"), "ipopt-round");
+}
+
+TEST(RoundingBackends, RejectBadSettingsNamingTheKey) {
+  auto expect_error = [](const std::string& backend, const std::string& key, const std::string& value) {
+    try {
+      solvers::Create(backend, {{key, value}});
+      ADD_FAILURE() << backend << "." << key << " = " << value << " accepted";
+    } catch (const solvers::SettingsError& e) {
+      EXPECT_NE(std::string(e.what()).find("solver." + backend + "." + key), std::string::npos) << e.what();
+    }
+  };
+  for (const std::string& b : kBackends) {
+    expect_error(b, "threshold", "0");
+    expect_error(b, "threshold", "1.5");
+    expect_error(b, "time_limit_ms", "-1");
+    expect_error(b, "threshold_sweep", "3");
+    expect_error(b, "no_such_key", "1");
+  }
+  expect_error("ipopt-round", "print_level", "13");
+  expect_error("ipopt-round", "tolerance", "0");
+  expect_error("nlopt-round", "max_evaluations", "0");
+  expect_error("nlopt-round", "print_level", "3");
+}
+
+TEST(RoundingBackends, EmptyRoadIsSolvedWithATightBound) {
+  const Instance instance = ts::EmptyRoad();
+  const solvers::Solution exact = Exact(instance);
+  ASSERT_EQ(exact.status, Status::kOptimal);
+  for (const std::string& b : kBackends) {
+    const solvers::Solution s = solvers::Create(b)->Solve(instance);
+    ExpectHonest(s, exact, instance, b);
+    ASSERT_EQ(s.status, Status::kFeasible) << s.message;
+    ASSERT_TRUE(s.bound.has_value()) << s.message;
+    // No vehicle: the relaxation is the MIQP itself, the polish finds its optimum.
+    EXPECT_NEAR(s.objective, exact.objective, 1e-5 * (1 + std::abs(exact.objective))) << b;
+    EXPECT_NEAR(*s.bound, exact.objective, 1e-4 * (1 + std::abs(exact.objective))) << b;
+  }
+}
+
+TEST(RoundingBackends, SceneBoundsNeverExceedTheExactOptimum) {
+  for (const Instance& instance : {ts::SlowLeader(), ts::LeaderAndOncoming(), ts::SlowLeader(10)}) {
+    const solvers::Solution exact = Exact(instance);
+    ASSERT_EQ(exact.status, Status::kOptimal);
+    for (const std::string& b : kBackends) {
+      const solvers::Solution s = solvers::Create(b)->Solve(instance);
+      ExpectHonest(s, exact, instance, b);
+      EXPECT_EQ(s.status, Status::kFeasible) << b << ": " << s.message;
+      EXPECT_TRUE(s.bound.has_value()) << b;
+    }
+  }
+}
+
+TEST(RoundingBackends, InfeasibleInstanceGivesNoSolutionNeverInfeasible) {
+  const Instance instance = ts::SqueezedMidOvertake();
+  for (const std::string& b : kBackends) {
+    const solvers::Solution s = solvers::Create(b)->Solve(instance);
+    EXPECT_EQ(s.status, Status::kNoSolution) << b << ": " << s.message;
+    EXPECT_FALSE(s.message.empty());
+  }
+}
+
+TEST(RoundingBackends, RandomInstancesAreHonestAgainstBnb) {
+  const ts::SceneKind kinds[] = {ts::SceneKind::kTraffic, ts::SceneKind::kTwoLeaders, ts::SceneKind::kDenseOncoming,
+                                 ts::SceneKind::kInfeasible};
+  int seed = 500;
+  for (ts::SceneKind kind : kinds) {
+    for (int rep = 0; rep < 2; ++rep, ++seed) {
+      ts::RandomInstanceOptions options;
+      options.kind = kind;
+      const Instance instance = ts::RandomInstance(seed, options);
+      const solvers::Solution exact = Exact(instance);
+      for (const std::string& b : kBackends) {
+        const solvers::Solution s = solvers::Create(b, {{"time_limit_ms", "5000"}})->Solve(instance);
+        ExpectHonest(s, exact, instance, b + " seed " + std::to_string(seed) + " " + std::string(ts::ToString(kind)));
+      }
+    }
+  }
+}
+
+TEST(RoundingBackends, IterationLimitOfOneIsCleanAndHasNoBound) {
+  const Instance instance = ts::LeaderAndOncoming();
+  const solvers::Solution exact = Exact(instance);
+  const std::pair<std::string, std::string> limits[] = {{"ipopt-round", "max_iterations"},
+                                                        {"nlopt-round", "max_evaluations"}};
+  for (const auto& [b, key] : limits) {
+    const solvers::Solution s = solvers::Create(b, {{key, "1"}})->Solve(instance);
+    ExpectHonest(s, exact, instance, b);
+    EXPECT_FALSE(s.bound.has_value()) << b << ": no bound from an unconverged relaxation";
+    EXPECT_TRUE(s.status == Status::kFeasible || s.status == Status::kTimeLimit) << b << ": " << s.message;
+    EXPECT_NE(s.message.find("iteration_limit"), std::string::npos) << s.message;
+  }
+}
+
+TEST(RoundingBackends, TinyTimeLimitGivesTimeLimit) {
+  const Instance instance = ts::LeaderAndOncoming();
+  for (const std::string& b : kBackends) {
+    solvers::SolveOptions options;
+    options.time_limit_ms = 1e-6;
+    const solvers::Solution s = solvers::Create(b)->Solve(instance, options);
+    EXPECT_EQ(s.status, Status::kTimeLimit) << b << ": " << s.message;
+    EXPECT_FALSE(s.bound.has_value());
+  }
+}
+
+// --- The pipeline with fake relaxation engines -------------------------------------------
+
+// An engine that returns a fixed result.
+RelaxationEngine FakeEngine(RelaxationResult result) {
+  return [result](const formulation::SparseQp&, const TimeBudget&) { return result; };
+}
+
+// A relaxed point with D(j) = d for all j, u(j) = v0 and every side binary 0.
+RelaxationResult PointWithLanes(const Instance& instance, double d) {
+  const formulation::BigMEncoding enc = formulation::EncodeBigM(instance, formulation::ComputeReachableSet(instance));
+  RelaxationResult r;
+  r.status = RelaxationStatus::kOptimal;
+  r.message = "fake";
+  r.x.assign(enc.qp.num_variables, 0.0);
+  for (int j = 1; j <= instance.horizon; ++j) {
+    r.x[enc.UIndex(j)] = std::min(instance.ego.v, instance.limits.v_max);
+    r.x[enc.LaneIndex(j)] = d;
+  }
+  r.objective = enc.qp.Objective(r.x);
+  return r;
+}
+
+solvers::Solution RunFake(const Instance& instance, const RelaxationResult& result, PipelineSettings settings = {}) {
+  const solvers::Deadline deadline(1e9);
+  return RunRoundingPipeline(instance, FakeEngine(result), settings, TimeBudget{&deadline, 1e9});
+}
+
+// Own lane free, an oncoming vehicle 60 m ahead: the oncoming lane is blocked from step 1.
+Instance OncomingBlocked() {
+  Instance in = ts::EmptyRoad(20, 15.0);
+  in.vehicles.push_back(ts::ConstantSpeedVehicle("onc.near", formulation::kOncomingLane, 60.0, 15.0, 20, 0.5));
+  return in;
+}
+
+// The ego mid-overtake in the oncoming lane, an oncoming vehicle closing in, the own lane
+// free beside it: staying is infeasible, returning at step 1 is feasible.
+Instance MustReturn() {
+  Instance in = OncomingBlocked();
+  in.ego.lane = formulation::kOncomingLane;
+  in.vehicles.push_back(ts::ConstantSpeedVehicle("own.behind", formulation::kOwnLane, -40.0, 10.0, 20, 0.5));
+  return in;
+}
+
+TEST(RoundingPipeline, RepairKeepLaneWhenTheRoundedLanesAreBlocked) {
+  const Instance instance = OncomingBlocked();
+  const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0));
+  ASSERT_EQ(s.status, Status::kFeasible) << s.message;
+  EXPECT_NE(s.message.find("repair R2 (keep lane 0)"), std::string::npos) << s.message;
+  EXPECT_EQ(s.plan.lane, std::vector<int>(20, 0));
+  EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
+}
+
+TEST(RoundingPipeline, RepairReturnsToOwnLaneAtTheFirstFeasibleStep) {
+  const Instance instance = MustReturn();
+  const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0));
+  ASSERT_EQ(s.status, Status::kFeasible) << s.message;
+  EXPECT_NE(s.message.find("repair R3 (own lane from step 1)"), std::string::npos) << s.message;
+  EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
+}
+
+TEST(RoundingPipeline, WithoutRepairABlockedRoundingIsNoSolution) {
+  const Instance instance = OncomingBlocked();
+  PipelineSettings settings;
+  settings.repair = false;
+  const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0), settings);
+  EXPECT_EQ(s.status, Status::kNoSolution) << s.message;
+  EXPECT_NE(s.message.find("polish QP infeasible"), std::string::npos) << s.message;
+}
+
+TEST(RoundingPipeline, ThresholdDecidesTheLanes) {
+  const Instance instance = ts::SlowLeader();
+  PipelineSettings settings;
+  settings.threshold_sweep = 0;
+  settings.threshold = 0.5;
+  const solvers::Solution low = RunFake(instance, PointWithLanes(instance, 0.3), settings);
+  ASSERT_EQ(low.status, Status::kFeasible) << low.message;
+  EXPECT_EQ(low.plan.lane, std::vector<int>(20, 0));
+  settings.threshold = 0.25;
+  const solvers::Solution high = RunFake(instance, PointWithLanes(instance, 0.3), settings);
+  ASSERT_EQ(high.status, Status::kFeasible) << high.message;
+  EXPECT_EQ(high.plan.lane, std::vector<int>(20, 1));
+}
+
+TEST(RoundingPipeline, EngineFailuresBecomeCleanStatuses) {
+  const Instance feasible = ts::SlowLeader();
+  const Instance infeasible = ts::SqueezedMidOvertake();
+  RelaxationResult failure;
+  failure.status = RelaxationStatus::kFailure;
+  failure.message = "fake failure";
+  RelaxationResult nan = PointWithLanes(feasible, std::numeric_limits<double>::quiet_NaN());
+  nan.status = RelaxationStatus::kFailure;
+  RelaxationResult limit;
+  limit.status = RelaxationStatus::kLimit;
+  limit.message = "fake limit";
+
+  // A failed relaxation still gets the repairs (from the instance alone), never a bound.
+  for (const RelaxationResult& r : {failure, nan}) {
+    const solvers::Solution s = RunFake(feasible, r);
+    EXPECT_EQ(s.status, Status::kFeasible) << s.message;
+    EXPECT_FALSE(s.bound.has_value());
+    EXPECT_NE(s.message.find("relaxation failure"), std::string::npos) << s.message;
+  }
+  EXPECT_EQ(RunFake(infeasible, failure).status, Status::kError);
+  EXPECT_EQ(RunFake(infeasible, limit).status, Status::kTimeLimit);
+  RelaxationResult timed_out = limit;
+  timed_out.status = RelaxationStatus::kTimeLimit;
+  EXPECT_EQ(RunFake(feasible, timed_out).status, Status::kTimeLimit);
+}
+
+TEST(RoundingPipeline, BoundOnlyFromAnOptimalRelaxation) {
+  const Instance instance = ts::SlowLeader();
+  RelaxationResult r = PointWithLanes(instance, 0.0);
+  r.status = RelaxationStatus::kLimit;
+  EXPECT_FALSE(RunFake(instance, r).bound.has_value());
+}
+
+// --- Building blocks ---------------------------------------------------------------------
+
+TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
+  const Instance instance = ts::LeaderAndOncoming();
+  const formulation::BigMEncoding enc = formulation::EncodeBigM(instance, formulation::ComputeReachableSet(instance));
+  const nlp::IpoptQpResult ipopt = nlp::SolveWithIpopt(enc.qp);
+  ASSERT_EQ(ipopt.status, nlp::IpoptQpStatus::kOptimal) << ipopt.message;
+  RelaxationResult r;
+  r.status = RelaxationStatus::kOptimal;
+  r.x = ipopt.x;
+  r.row_duals = ipopt.row_duals;
+  r.bound_duals = ipopt.bound_duals;
+  const std::optional<double> tight = DualBound(enc.qp, r);
+  ASSERT_TRUE(tight.has_value());
+  EXPECT_LE(*tight, ipopt.objective + 1e-9);
+  EXPECT_GE(*tight, ipopt.objective - 1e-5 * (1 + std::abs(ipopt.objective)));
+
+  // Zero multipliers: the minimum over the bounds alone, a weaker but valid bound.
+  RelaxationResult zero = r;
+  std::fill(zero.row_duals.begin(), zero.row_duals.end(), 0.0);
+  std::fill(zero.bound_duals.begin(), zero.bound_duals.end(), 0.0);
+  const std::optional<double> weak = DualBound(enc.qp, zero);
+  ASSERT_TRUE(weak.has_value());
+  EXPECT_LE(*weak, *tight + 1e-9);
+
+  RelaxationResult none = r;
+  none.row_duals.clear();
+  EXPECT_FALSE(DualBound(enc.qp, none).has_value());
+}
+
+TEST(PolishQp, HasOneRowPerActiveDisjunctionPlusC2) {
+  const Instance instance = ts::LeaderAndOncoming();
+  const std::vector<int> own(20, 0), oncoming(20, 1);
+  const formulation::ReachableSet reach = formulation::ComputeReachableSet(instance);
+  const std::vector<double> u(20, 15.0);
+  EXPECT_EQ(BuildPolishQp(instance, own, RoundSides(instance, reach, own, u, true)).num_rows, 20 + 20);
+  EXPECT_EQ(BuildPolishQp(instance, oncoming, RoundSides(instance, reach, oncoming, u, true)).num_rows, 20 + 20);
+  EXPECT_EQ(BuildPolishQp(ts::EmptyRoad(), own, Sides{}).num_rows, 20);
+}
+
+TEST(RoundSides, FollowTheRelaxedGapAndTheInitialSideInConsistentMode) {
+  const Instance instance = ts::SlowLeader();  // leader 40 m ahead at 10 m/s
+  const formulation::ReachableSet reach = formulation::ComputeReachableSet(instance);
+  const std::vector<int> own(20, 0);
+  // A relaxed trajectory at 20 m/s passes the leader: per-step sides flip to "ahead" late.
+  const std::vector<double> fast(20, 20.0);
+  const Sides per_step = RoundSides(instance, reach, own, fast, false);
+  EXPECT_EQ(per_step[0][0], -1);
+  EXPECT_EQ(per_step[0][19], 1);
+  // Consistent: one run from step 1 in the initial lane, so the step-0 side (behind) holds.
+  const Sides consistent = RoundSides(instance, reach, own, fast, true);
+  for (int j = 0; j < 20; ++j) EXPECT_EQ(consistent[0][j], -1);
+}
+
+TEST(NloptRelaxation, SolvesASmallQpAndReportsBadSettings) {
+  // min (x-1)^2 + (y-2)^2  s.t.  x + y <= 2,  0 <= x, y <= 5: optimum (0.5, 1.5), f = 0.5.
+  formulation::SparseQp qp;
+  qp.num_variables = 2;
+  qp.hessian = {{0, 0, 2.0}, {1, 1, 2.0}};
+  qp.linear = {-2.0, -4.0};
+  qp.constant = 5.0;
+  qp.num_rows = 1;
+  qp.rows = {{0, 0, 1.0}, {0, 1, 1.0}};
+  qp.row_lower = {-std::numeric_limits<double>::infinity()};
+  qp.row_upper = {2.0};
+  qp.lower = {0.0, 0.0};
+  qp.upper = {5.0, 5.0};
+  const solvers::Deadline deadline(1e9);
+  const RelaxationResult r = SolveWithNlopt(qp, {}, TimeBudget{&deadline, 1e9});
+  ASSERT_EQ(r.status, RelaxationStatus::kOptimal) << r.message;
+  EXPECT_NEAR(r.x[0], 0.5, 1e-6);
+  EXPECT_NEAR(r.x[1], 1.5, 1e-6);
+  EXPECT_NEAR(r.objective, 0.5, 1e-8);
+
+  NloptRelaxationSettings bad;
+  bad.max_evaluations = 0;
+  const RelaxationResult b = SolveWithNlopt(qp, bad, TimeBudget{&deadline, 1e9});
+  EXPECT_EQ(b.status, RelaxationStatus::kFailure);
+  EXPECT_NE(b.message.find("max_evaluations"), std::string::npos);
+
+  // NaN data: NLopt must not crash or hang.
+  formulation::SparseQp broken = qp;
+  broken.linear[0] = std::numeric_limits<double>::quiet_NaN();
+  const RelaxationResult n = SolveWithNlopt(broken, {}, TimeBudget{&deadline, 1e9});
+  EXPECT_NE(n.status, RelaxationStatus::kOptimal) << n.message;
+}
+
+}  // namespace
+}  // namespace overtake::rounding
