@@ -1,20 +1,28 @@
 #!/usr/bin/env bash
-# make run: solve the public instance set with the default backend and print a table.
+# make run: the demo. (1) every backend on the public instance set, a latency table;
+# (2) the short mixed-traffic demo in SUMO in the three information modes, a metrics table
+# and figures (space-time trajectories, overtaking by mode). Everything lands in out/demo/.
 set -euo pipefail
 build_dir=${1:-build}
 overtake="$build_dir/bin/overtake"
-shopt -s nullglob
-instances=(data/instances/*.json)
-if [ ${#instances[@]} -eq 0 ]; then echo "no instances in data/instances" >&2; exit 1; fi
-mkdir -p out
-"$overtake" solve "${instances[@]}" > out/solutions.jsonl
-python3 - out/solutions.jsonl <<'PY'
-import json, sys, statistics
-rows = [json.loads(l) for l in open(sys.argv[1])]
-print(f"{'instance':<28} {'status':<12} {'objective':>12} {'ms':>9} {'nodes':>7}")
-for r in rows:
-    obj = f"{r['objective']:.4f}" if 'objective' in r else '-'
-    print(f"{r['instance'].split('/')[-1]:<28} {r['status']:<12} {obj:>12} {r['solve_time_ms']:>9.3f} {r['nodes']:>7}")
-t = sorted(r['solve_time_ms'] for r in rows)
-print(f"\n{len(rows)} instances, backend {rows[0]['backend']}: median {statistics.median(t):.3f} ms, max {t[-1]:.3f} ms")
-PY
+out=out/demo
+mkdir -p "$out"
+
+echo "== solvers on data/instances (130 paper-sized MI-MPC instances) =="
+for backend in bnb enum ipopt-round nlopt-round; do
+  "$overtake" solve --backend "$backend" data/instances/*.json > "$out/solutions-$backend.jsonl" || true
+done
+python3 scripts/summarize_solutions.py "$out"/solutions-*.jsonl
+
+if "$overtake" simulate --help >/dev/null 2>&1; then
+  echo
+  echo "== closed loop in SUMO: experiments/configs/demo.toml in three modes =="
+  for mode in single cooperative global; do
+    "$overtake" simulate --config experiments/configs/demo.toml --set cav.mode="$mode" \
+      --out "$out/sim-$mode" 2> "$out/sim-$mode.log"
+    bash experiments/figures/space_time.sh "$out/sim-$mode" > /dev/null
+  done
+  python3 scripts/summarize_runs.py "$out"/sim-single "$out"/sim-cooperative "$out"/sim-global \
+    --figure "$out/overtakes_by_mode.png"
+  echo "figures: $out/sim-*/space_time.png, $out/overtakes_by_mode.png"
+fi

@@ -16,6 +16,7 @@ packages=(
   nlohmann-json3-dev     # JSON instances, solutions, metrics
   libcli11-dev           # the overtake command line
   gnuplot-nox            # figures from CSV
+  python3                # make run / make bench summaries (tables from JSON and CSV)
 )
 
 missing=()

@@ -7,7 +7,16 @@ namespace overtake::sim {
 Decision FallbackDecision(const formulation::Instance& in, const ControlSettings& settings) {
   Decision d;
   d.fallback = true;
-  d.target_speed = std::max(0.0, in.ego.v - settings.fallback_decel * in.dt);
+  d.fallback_kind = 2;
+  // Brake at the fallback rate, or at the full rate |A_min| when a vehicle ahead in the
+  // current lane is already inside its clearance Lp + mp(1).
+  double decel = settings.fallback_decel;
+  for (int p = 0; p < static_cast<int>(in.vehicles.size()); ++p) {
+    const formulation::Vehicle& v = in.vehicles[p];
+    const double z = v.s[0] - in.ego.s;
+    if (v.lane == in.ego.lane && z >= 0 && z < in.Clearance(p, 1)) decel = std::max(decel, -in.limits.a_min);
+  }
+  d.target_speed = std::max(0.0, in.ego.v - decel * in.dt);
   d.target_lane = in.ego.lane;
   if (in.ego.lane == formulation::kOncomingLane) {
     bool free = true;
@@ -15,7 +24,13 @@ Decision FallbackDecision(const formulation::Instance& in, const ControlSettings
       if (p.lane != formulation::kOwnLane) continue;
       const double ahead = p.s[0] - p.length - in.ego.s;  // gap to p's rear when p is ahead
       const double behind = in.ego.s - in.ego.length - p.s[0];
-      if (ahead < settings.fallback_return_gap && behind < settings.fallback_return_gap) free = false;
+      // A follower needs its braking distance on top: gap >= g + max(0, v̂p(0) - v0)² / (2 b).
+      const double closing = std::max(0.0, p.v[0] - in.ego.v);
+      const double need_behind = settings.fallback_return_gap + closing * closing / (2 * settings.fallback_decel);
+      // The CAV needs its own braking distance to a slower leader: ahead >= g + max(0, v0 - v̂p(0))² / (2 |A_min|).
+      const double approach = std::max(0.0, in.ego.v - p.v[0]);
+      const double need_ahead = settings.fallback_return_gap + approach * approach / (2 * -in.limits.a_min);
+      if (ahead < need_ahead && behind < need_behind) free = false;
     }
     if (free) d.target_lane = formulation::kOwnLane;
   }
@@ -53,12 +68,36 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
     d.target_speed = solution.plan.u.front();
     d.target_lane = solution.plan.lane.front();
     previous_[cav] = solution.plan;
-  } else {
-    d = FallbackDecision(instance, settings_);
-    previous_.erase(cav);
+    d.solution = std::move(solution);
+    return d;
   }
-  d.solution = std::move(solution);
-  return d;
+  // Fallback stage 1: the same problem with every margin scaled by fallback_margin_scale.
+  if (settings_.fallback_margin_scale > 0) {
+    formulation::Instance relaxed = instance;
+    relaxed.margins.nominal *= settings_.fallback_margin_scale;
+    relaxed.margins.velocity *= settings_.fallback_margin_scale;
+    relaxed.margins.accel *= settings_.fallback_margin_scale;
+    relaxed.margins.lane *= settings_.fallback_margin_scale;
+    solvers::SolveOptions cold;
+    cold.time_limit_ms = settings_.time_limit_ms;
+    solvers::Solution second = backend_->Solve(relaxed, cold);
+    d.relaxed_solution = second;
+    if (solvers::HasPlan(second.status) && !second.plan.u.empty()) {
+      d.fallback = true;
+      d.fallback_kind = 1;
+      d.target_speed = second.plan.u.front();
+      d.target_lane = second.plan.lane.front();
+      previous_.erase(cav);
+      d.solution = std::move(solution);
+      return d;
+    }
+  }
+  // Fallback stage 2: the braking rule.
+  Decision f = FallbackDecision(instance, settings_);
+  f.relaxed_solution = std::move(d.relaxed_solution);
+  f.solution = std::move(solution);
+  previous_.erase(cav);
+  return f;
 }
 
 }  // namespace overtake::sim

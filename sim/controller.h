@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -18,14 +19,22 @@ struct Decision {
   double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
   int target_lane = 0;        // lane for the period (D(1)), in the CAV's frame
   bool fallback = false;      // the backend returned no plan; the fallback decided
-  solvers::Solution solution;
+  int fallback_kind = 0;      // 0 none, 1 relaxed-margin re-solve, 2 braking rule
+  solvers::Solution solution;           // the solve of the instance itself
+  std::optional<solvers::Solution> relaxed_solution;  // the fallback's re-solve, when run
 };
 
-// The documented fallback when a solve returns no plan:
-//   speed: brake at the fallback rate b, u = max(0, v0 - b Ts);
+// When a solve returns no plan, the fallback runs in two stages:
+//  1. re-solve with every margin (M0, Mv, Ma, Ml) scaled by fallback_margin_scale (0: skip);
+//     its plan's u(1), D(1) are applied;
+//  2. otherwise the braking rule below.
+// The braking rule:
+//   speed: brake at the fallback rate b, u = max(0, v0 - b Ts), or at |A_min| when a vehicle
+//   ahead in the current lane is inside its clearance (ŝp(0) - s0 < Lp + mp(1));
 //   lane: in the own lane stay; in the oncoming lane return at once when every own-lane
-//   vehicle leaves a bumper gap >= fallback_return_gap at the CAV's side
-//   (ŝp(0) - Lp - s0 >= gap ahead, s0 - Le - ŝp(0) >= gap behind), else stay and brake.
+//   vehicle leaves a bumper gap at the CAV's side: ŝp(0) - Lp - s0 >= g ahead, or
+//   s0 - Le - ŝp(0) >= g + max(0, v̂p(0) - v0)² / (2 b) behind (the follower can brake),
+//   g = fallback_return_gap; else stay and brake.
 Decision FallbackDecision(const formulation::Instance& instance, const ControlSettings& settings);
 
 // The previous plan shifted by one period: u(2..H), u(H) repeated; the same for lanes.
@@ -36,7 +45,7 @@ class Controller {
   Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings);
 
   // Solves the CAV's instance (time limit, warm start) and returns u(1), D(1); on no plan,
-  // the fallback (and the CAV's previous plan is dropped).
+  // the two-stage fallback (and the CAV's previous plan is dropped).
   Decision Decide(const std::string& cav, const formulation::Instance& instance);
   // Forgets a CAV that left the road.
   void Forget(const std::string& cav) { previous_.erase(cav); }

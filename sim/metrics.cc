@@ -42,10 +42,11 @@ void Metrics::OnArrived(double time, int dir) {
   if (Measuring(time)) ++arrived_[dir];
 }
 
-void Metrics::OnSolve(const std::string& backend, double ms, bool fallback, bool measured) {
+void Metrics::OnSolve(const std::string& backend, double ms, int fallback_kind, bool measured) {
   solve_ms_[backend].push_back(ms);
   ++solves_;
-  if (fallback) {
+  ++fallback_kinds_[fallback_kind];
+  if (fallback_kind > 0) {
     ++fallbacks_;
     if (measured) ++fallbacks_measured_;
   }
@@ -105,6 +106,7 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
   j["solves"] = solves_;
   j["fallbacks"] = fallbacks_;
   j["fallbacks_measured"] = fallbacks_measured_;
+  j["fallbacks_by_kind"] = {{"relaxed", fallback_kinds_[1]}, {"brake", fallback_kinds_[2]}};
   return j;
 }
 

@@ -30,7 +30,10 @@ class Metrics {
   void OnStep(double time, const Scene& scene);
   void OnArrived(double time, int dir);
   void OnTeleports(int count) { teleports_ += count; }
-  void OnSolve(const std::string& backend, double ms, bool fallback, bool measured);
+  // One MPC solve; fallback_kind 0 none, 1 relaxed re-solve, 2 braking rule.
+  void OnSolve(const std::string& backend, double ms, int fallback_kind, bool measured);
+  // A further solve (the fallback's re-solve): its time only.
+  void OnSolveTime(const std::string& backend, double ms) { solve_ms_[backend].push_back(ms); }
 
   // metrics.json: attempts (started in the measured window), success ratio, collisions
   // (whole run), speeds, throughput, teleports and fallbacks (whole run).
@@ -45,6 +48,7 @@ class Metrics {
   std::set<std::string> cavs_, hdvs_;
   int arrived_[2] = {0, 0};
   int teleports_ = 0, fallbacks_ = 0, fallbacks_measured_ = 0, solves_ = 0;
+  int fallback_kinds_[3] = {0, 0, 0};
   std::map<std::string, std::vector<double>> solve_ms_;
 };
 

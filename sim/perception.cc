@@ -1,5 +1,6 @@
 #include "sim/perception.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,25 @@ Mode ModeFromString(const std::string& mode) {
   if (mode == "cooperative") return Mode::kCooperative;
   if (mode == "global") return Mode::kGlobal;
   throw std::invalid_argument("cav.mode: unknown mode \"" + mode + "\"");
+}
+
+void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent) {
+  for (Track& t : known) {
+    auto it = opposite_intent.find(t.state.id);
+    if (it != opposite_intent.end()) t.state.opposite = it->second;
+  }
+}
+
+std::vector<int> DecisionOrder(const Scene& scene, double road_length) {
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(scene.size()); ++i)
+    if (scene[i].cav) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double sa = Frame{scene[a].dir, road_length}.S(scene[a].x);
+    const double sb = Frame{scene[b].dir, road_length}.S(scene[b].x);
+    return sa != sb ? sa > sb : scene[a].id < scene[b].id;
+  });
+  return order;
 }
 
 namespace {

@@ -65,7 +65,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
                                           "end_pos_m", "outcome", "success", "ahead_at_start", "passed",
                                           "min_gap_oncoming_m", "measured"});
   CsvFile solves_csv(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective",
-                                          "fallback", "lane", "target_lane", "speed", "target_speed", "vehicles"});
+                                          "fallback", "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed", "vehicles"});
   CsvFile traj_csv(out / "trajectories.csv", {"time_s", "vehicle", "type", "direction", "position_m", "lane",
                                               "speed_mps"});
 
@@ -103,17 +103,24 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
     const double t = k * settings.run.step;
     if (k % period_steps == 0) {
       perception.Sense(t, scene);
-      for (const VehicleState& cav : scene) {
-        if (!cav.cav) continue;
+      std::map<std::string, bool> intents;  // CAVs that commanded a lane change this period
+      for (int index : DecisionOrder(scene, L)) {
+        const VehicleState& cav = scene[index];
         const Frame frame{cav.dir, L};
-        const std::vector<Selected> selected = SelectVehicles(frame, frame.S(cav.x), perception.Known(cav, t));
+        std::vector<Track> known = perception.Known(cav, t);
+        ApplyIntents(known, intents);
+        const std::vector<Selected> selected = SelectVehicles(frame, frame.S(cav.x), known);
         const formulation::Instance instance = BuildInstance(cav, frame, selected, settings);
         const Decision d = controller.Decide(cav.id, instance);
         const bool measured = metrics.Measuring(t);
-        metrics.OnSolve(backend_name, d.solution.solve_time_ms, d.fallback, measured);
+        metrics.OnSolve(backend_name, d.solution.solve_time_ms, d.fallback_kind, measured);
+        if (d.relaxed_solution) metrics.OnSolveTime(backend_name, d.relaxed_solution->solve_time_ms);
         solves_csv.Row({Num(t), cav.id, backend_name, std::string(solvers::ToString(d.solution.status)),
                         Num(d.solution.solve_time_ms), std::to_string(d.solution.nodes), Num(d.solution.objective),
-                        d.fallback ? "1" : "0", std::to_string(instance.ego.lane), std::to_string(d.target_lane),
+                        std::to_string(d.fallback_kind),
+                        d.relaxed_solution ? std::string(solvers::ToString(d.relaxed_solution->status)) : "",
+                        d.relaxed_solution ? Num(d.relaxed_solution->solve_time_ms) : "",
+                        std::to_string(instance.ego.lane), std::to_string(d.target_lane),
                         Num(cav.speed), Num(d.target_speed), std::to_string(instance.vehicles.size())});
         if (!options.dump_instances.empty() && solve_count % options.dump_every == 0) {
           std::ostringstream name;
@@ -124,6 +131,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
         if (controlled.insert(cav.id).second) world.TakeControl(cav.id);
         const int lane = frame.Lane(cav);
         if (d.target_lane != lane) {
+          intents[cav.id] = !cav.opposite;
           if (d.target_lane == formulation::kOncomingLane) {
             // SUMO drops the change unless duration * vmax fits in the road left.
             const double left = std::max(0.0, L - frame.S(cav.x));

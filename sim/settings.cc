@@ -40,6 +40,8 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(control.limits.a_max > 0)) return fail("control.a_max: must be > 0");
   if (!(control.limits.a_min < 0)) return fail("control.a_min: must be < 0");
   if (!(control.time_limit_ms > 0)) return fail("control.time_limit_ms: must be > 0");
+  if (!(control.fallback_margin_scale >= 0 && control.fallback_margin_scale <= 1))
+    return fail("control.fallback_margin_scale: must be in [0, 1]");
   if (!(control.fallback_decel > 0)) return fail("control.fallback_decel: must be > 0");
   if (output.dump_every < 1) return fail("dump_every: must be >= 1");
   return true;
@@ -101,6 +103,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.margins.accel = c.Number("control.margins.accel", k.margins.accel);
   k.margins.lane = c.Number("control.margins.lane", k.margins.lane);
   k.time_limit_ms = c.Number("control.time_limit_ms", k.time_limit_ms);
+  k.fallback_margin_scale = c.Number("control.fallback_margin_scale", k.fallback_margin_scale);
   k.fallback_decel = c.Number("control.fallback_decel", k.fallback_decel);
   k.fallback_return_gap = c.Number("control.fallback_return_gap", k.fallback_return_gap);
   k.road_end_wall = c.Boolean("control.road_end_wall", k.road_end_wall);

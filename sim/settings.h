@@ -64,6 +64,7 @@ struct ControlSettings {
   formulation::Weights weights;      // γ1 1, γ2 2, γ3 0.5
   formulation::Margins margins;      // 10, 5, 5, 10 (paper)
   double time_limit_ms = 400.0;      // per-solve wall-time limit, ms (inside the 500 ms budget)
+  double fallback_margin_scale = 0.5;  // fallback stage 1: re-solve with margins times this (0: skip)
   double fallback_decel = 4.0;       // fallback braking rate, m/s² (> 0)
   double fallback_return_gap = 2.0;  // fallback returns to the own lane with this gap free, m
   bool road_end_wall = true;         // the oncoming lane ends at the road end (a virtual obstacle)

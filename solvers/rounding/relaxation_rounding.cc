@@ -312,6 +312,9 @@ solvers::Solution RunRoundingPipeline(const Instance& instance, const Relaxation
       std::ostringstream what;
       what << "threshold sweep (theta = " << theta << ")";
       attempt(lane, sides_for(lane, settings.consistent_sides), what.str());
+      // Always-on sweep: both side rules (each wins on some instances; a polish costs ~0.1 ms).
+      if (settings.threshold_sweep == 2)
+        attempt(lane, sides_for(lane, !settings.consistent_sides), what.str() + " other side rule");
     }
   };
 
@@ -319,7 +322,10 @@ solvers::Solution RunRoundingPipeline(const Instance& instance, const Relaxation
   if (!timed_out) {
     // 3. Polish of the rounded point (only when there is a relaxed point to round).
     if (usable) attempt(rounded, sides_for(rounded, settings.consistent_sides), "rounded relaxation");
-    if (usable && settings.threshold_sweep == 2) sweep();
+    if (usable && settings.threshold_sweep == 2) {
+      attempt(rounded, sides_for(rounded, !settings.consistent_sides), "rounded relaxation, other side rule");
+      sweep();
+    }
     if (have_plan()) return solution;
     // 4. Repairs, the first that yields a plan wins.
     if (settings.repair || !usable) {

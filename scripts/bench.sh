@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# make bench: the latency suites. Medians and tails, ratios measured in the same run.
+set -euo pipefail
+build_dir=${1:-build}
+bin="$build_dir/bin"
+mkdir -p out/bench
+extra=()
+[ -d out/sim-instances ] && extra+=(--instances=out/sim-instances)
+echo "== backend latency (data/instances${extra:+ and out/sim-instances}) =="
+"$bin/backend_latency_benchmark" "${extra[@]}" --benchmark_min_time=0.05 \
+  --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | tail -n 12
+echo "== QP solver =="
+"$bin/qp_benchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_out=out/bench/qp.json --benchmark_out_format=json | tee out/bench/qp.txt | grep -E "median|Benchmark"
+if [ -x "$bin/rounding_benchmark" ]; then
+  echo "== rounding backends against bnb =="
+  "$bin/rounding_benchmark" | tee out/bench/rounding.txt | tail -n 20
+fi

@@ -1,0 +1,112 @@
+// The contract every registered backend keeps, one parameterized suite over the registry:
+// no plan that fails (C1)-(C4), no objective below the exact optimum, no bound above it,
+// honest statuses on infeasible and malformed instances, and determinism.
+#include <gtest/gtest.h>
+
+#include "formulation/feasibility.h"
+#include "tests/backends/backend_test_support.h"
+#include "tests/support/random_instance.h"
+#include "tests/support/scenes.h"
+
+namespace overtake {
+namespace {
+
+using solvers::Status;
+using test_support::RandomInstanceOptions;
+using test_support::SceneKind;
+using test_support::WeightChoice;
+
+std::vector<std::string> BackendNames() {
+  std::vector<std::string> names;
+  for (const auto& info : solvers::ListBackends()) names.push_back(info.name);
+  return names;
+}
+
+class BackendContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<solvers::Backend> Make() const {
+    return solvers::Create(GetParam(), {{"time_limit_ms", "10000"}});
+  }
+};
+
+// Checks one solution against the exact reference optimum of the same instance.
+void ExpectConsistentWithReference(const formulation::Instance& instance, const solvers::Solution& got,
+                                   const solvers::Solution& reference, bool exact_backend) {
+  ASSERT_NE(got.status, Status::kError) << got.message;
+  if (reference.status == Status::kInfeasible) {
+    EXPECT_FALSE(solvers::HasPlan(got.status)) << got.BriefReport();
+    if (exact_backend) EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+    return;
+  }
+  ASSERT_EQ(reference.status, Status::kOptimal) << reference.BriefReport();
+  const double tol = testing::AgreementTolerance(reference.objective);
+  if (got.bound) EXPECT_LE(*got.bound, reference.objective + tol) << got.BriefReport();
+  if (!solvers::HasPlan(got.status)) {
+    EXPECT_FALSE(exact_backend) << "an exact backend found no plan: " << got.BriefReport();
+    EXPECT_NE(got.status, Status::kInfeasible) << "claimed infeasible on a feasible instance";
+    return;
+  }
+  const auto check = formulation::CheckFeasibility(instance, got.plan);
+  EXPECT_TRUE(check.feasible) << check.BriefReport();
+  EXPECT_GE(got.objective, reference.objective - tol) << got.BriefReport();
+  if (got.status == Status::kOptimal) EXPECT_NEAR(got.objective, reference.objective, tol) << got.BriefReport();
+  if (exact_backend) EXPECT_EQ(got.status, Status::kOptimal) << got.BriefReport();
+}
+
+TEST_P(BackendContract, AgreesWithTheReferenceOnRandomShortHorizons) {
+  auto backend = Make();
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    RandomInstanceOptions options;
+    options.horizon = 4 + static_cast<int>(seed % 5);  // 4..8
+    options.weights = seed % 4 == 0 ? WeightChoice::kZeroSmooth : WeightChoice::kDataSet;
+    const auto instance = test_support::RandomInstance(1000 + seed, options);
+    SCOPED_TRACE("seed " + std::to_string(1000 + seed) + ", H " + std::to_string(options.horizon));
+    const auto reference = testing::ReferenceSolve(instance);
+    ExpectConsistentWithReference(instance, backend->Solve(instance), reference, backend->IsExact(instance));
+  }
+}
+
+TEST_P(BackendContract, NeverFindsAPlanOnInfeasibleInstances) {
+  auto backend = Make();
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    RandomInstanceOptions options;
+    options.kind = SceneKind::kInfeasible;
+    options.horizon = 6 + static_cast<int>(seed % 3);
+    const auto instance = test_support::RandomInstance(2000 + seed, options);
+    const auto got = backend->Solve(instance);
+    EXPECT_FALSE(solvers::HasPlan(got.status)) << got.BriefReport();
+    EXPECT_NE(got.status, Status::kError) << got.message;
+    if (backend->IsExact(instance)) EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+  }
+  const auto squeezed = test_support::SqueezedMidOvertake(20);
+  EXPECT_FALSE(solvers::HasPlan(backend->Solve(squeezed).status));
+}
+
+TEST_P(BackendContract, RejectsAMalformedInstanceWithAMessageNamingTheField) {
+  auto instance = test_support::LeaderAndOncoming(20);
+  instance.vehicles[0].s.pop_back();
+  const auto got = Make()->Solve(instance);
+  EXPECT_EQ(got.status, Status::kError);
+  EXPECT_NE(got.message.find("vehicles[0].s"), std::string::npos) << got.message;
+}
+
+TEST_P(BackendContract, IsDeterministic) {
+  auto backend = Make();
+  const auto instance = test_support::RandomInstance(77, {});
+  const auto a = backend->Solve(instance);
+  const auto b = backend->Solve(instance);
+  ASSERT_EQ(a.status, b.status);
+  EXPECT_EQ(a.plan.u, b.plan.u);  // bit for bit
+  EXPECT_EQ(a.plan.lane, b.plan.lane);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, BackendContract, ::testing::ValuesIn(BackendNames()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace overtake
