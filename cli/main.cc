@@ -8,7 +8,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   overtake::cli::AddSolveCommand(app);
   overtake::cli::AddBackendsCommand(app);
+#ifdef OVERTAKE_WITH_SIM
   overtake::cli::AddSimulateCommand(app);
+#endif
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

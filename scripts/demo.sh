@@ -19,7 +19,7 @@ if "$overtake" simulate --help >/dev/null 2>&1; then
   echo "== closed loop in SUMO: experiments/configs/demo.toml in three modes =="
   for mode in single cooperative global; do
     "$overtake" simulate --config experiments/configs/demo.toml --set cav.mode="$mode" \
-      --out "$out/sim-$mode" 2> "$out/sim-$mode.log"
+      --out "$out/sim-$mode" > /dev/null 2> "$out/sim-$mode.log"
     bash experiments/figures/space_time.sh "$out/sim-$mode" > /dev/null
   done
   python3 scripts/summarize_runs.py "$out"/sim-single "$out"/sim-cooperative "$out"/sim-global \

@@ -14,7 +14,11 @@ Decision FallbackDecision(const formulation::Instance& in, const ControlSettings
   for (int p = 0; p < static_cast<int>(in.vehicles.size()); ++p) {
     const formulation::Vehicle& v = in.vehicles[p];
     const double z = v.s[0] - in.ego.s;
-    if (v.lane == in.ego.lane && z >= 0 && z < in.Clearance(p, 1)) decel = std::max(decel, -in.limits.a_min);
+    // Full braking when braking at b would not stop before the vehicle's predicted stop:
+    // gap < Clearance + v0²/(2b) - v̂p(0)²/(2|A_min|).
+    const double need = in.Clearance(p, 1) + in.ego.v * in.ego.v / (2 * settings.fallback_decel) -
+                        v.v[0] * v.v[0] / (2 * -in.limits.a_min);
+    if (v.lane == in.ego.lane && z >= 0 && z < need) decel = std::max(decel, -in.limits.a_min);
   }
   d.target_speed = std::max(0.0, in.ego.v - decel * in.dt);
   d.target_lane = in.ego.lane;
@@ -85,8 +89,11 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
     if (solvers::HasPlan(second.status) && !second.plan.u.empty()) {
       d.fallback = true;
       d.fallback_kind = 1;
-      d.target_speed = second.plan.u.front();
       d.target_lane = second.plan.lane.front();
+      // Staying in the own lane, the relaxed plan must not close in further: u(1) <= v0.
+      d.target_speed = instance.ego.lane == formulation::kOwnLane && d.target_lane == formulation::kOwnLane
+                           ? std::min(second.plan.u.front(), instance.ego.v)
+                           : second.plan.u.front();
       previous_.erase(cav);
       d.solution = std::move(solution);
       return d;

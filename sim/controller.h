@@ -26,11 +26,12 @@ struct Decision {
 
 // When a solve returns no plan, the fallback runs in two stages:
 //  1. re-solve with every margin (M0, Mv, Ma, Ml) scaled by fallback_margin_scale (0: skip);
-//     its plan's u(1), D(1) are applied;
+//     its plan's D(1) and u(1) are applied, u(1) capped at v0 when it stays in the own lane
+//     (a relaxed plan must not close in on the vehicle whose margin it could not keep);
 //  2. otherwise the braking rule below.
 // The braking rule:
 //   speed: brake at the fallback rate b, u = max(0, v0 - b Ts), or at |A_min| when a vehicle
-//   ahead in the current lane is inside its clearance (ŝp(0) - s0 < Lp + mp(1));
+//   ahead in the current lane is closer than ŝp(0) - s0 < Lp + mp(1) + v0²/(2b) - v̂p(0)²/(2|A_min|);
 //   lane: in the own lane stay; in the oncoming lane return at once when every own-lane
 //   vehicle leaves a bumper gap at the CAV's side: ŝp(0) - Lp - s0 >= g ahead, or
 //   s0 - Le - ŝp(0) >= g + max(0, v̂p(0) - v0)² / (2 b) behind (the follower can brake),

@@ -43,7 +43,6 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(control.fallback_margin_scale >= 0 && control.fallback_margin_scale <= 1))
     return fail("control.fallback_margin_scale: must be in [0, 1]");
   if (!(control.fallback_decel > 0)) return fail("control.fallback_decel: must be > 0");
-  if (output.dump_every < 1) return fail("dump_every: must be >= 1");
   return true;
 }
 

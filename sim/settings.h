@@ -35,7 +35,7 @@ struct TrafficSettings {
   double hdv_speed_dev = 0.05;       // relative spread of the HDV desired speed (speedDev)
   double hdv_sigma = 0.5;            // Krauss driver imperfection sigma, 0..1
   double hdv_sigma_step = 1.0;       // Krauss sigmaStep: seconds between dawdling draws
-  double hdv_calibration = 1.0;      // desired-speed factor: desired = hdv_speed * factor
+  double hdv_calibration = 1.08;     // desired-speed factor: desired = hdv_speed * factor (measured, docs)
   bool hdv_opposite_overtaking = false;  // HDVs may overtake through the oncoming lane (LC2013)
   // Vehicles placed at t = 0: "type:dir:pos:speed", type cav|hdv, dir ab|ba,
   // pos along its own direction (m), speed m/s (an HDV keeps it as its maximum speed).
@@ -71,18 +71,12 @@ struct ControlSettings {
   bool warm_start = true;            // previous plan shifted one step as warm start
 };
 
-struct OutputSettings {
-  std::string dump_instances;        // folder for overtake-miqp/1 files ("" = none)
-  int dump_every = 1;                // dump every N-th instance
-};
-
 struct SimulationSettings {
   RoadSettings road;
   RunSettings run;
   TrafficSettings traffic;
   CavSettings cav;
   ControlSettings control;
-  OutputSettings output;
 
   bool IsValid(std::string* why) const;
 };

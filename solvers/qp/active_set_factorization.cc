@@ -51,9 +51,26 @@ void ActiveSetFactorization::Remove(int k) {
   }
 }
 
+void ActiveSetFactorization::SolveUpper(Eigen::VectorXd& v) const {
+  // Back substitution by columns: v_j = v_j / R_jj, then v(0..j-1) -= v_j R(0..j-1, j)
+  // (contiguous columns; at q <= ~100 this beats the blocked general solver).
+  double* out = v.data();
+  for (int j = q_ - 1; j >= 0; --j) {
+    const double* column = R_.data() + static_cast<Eigen::Index>(j) * R_.rows();
+    const double vj = out[j] / column[j];
+    out[j] = vj;
+    for (int i = 0; i < j; ++i) out[i] -= vj * column[i];
+  }
+}
+
+void ActiveSetFactorization::SolveUpperTransposed(Eigen::VectorXd& v) const {
+  // Forward substitution: v_j = (v_j - R(0..j-1, j)' v(0..j-1)) / R_jj.
+  for (int j = 0; j < q_; ++j) v(j) = (v(j) - R_.col(j).head(j).dot(v.head(j))) / R_(j, j);
+}
+
 void ActiveSetFactorization::SolveR(const Eigen::VectorXd& d, Eigen::VectorXd& r) const {
   r.head(q_) = d.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r.head(q_));
+  SolveUpper(r);
 }
 
 void ActiveSetFactorization::NullSpaceStep(const Eigen::VectorXd& d, Eigen::VectorXd& z) const {
@@ -65,14 +82,13 @@ void ActiveSetFactorization::EqualityConstrainedSolution(const Eigen::VectorXd& 
                                                          Eigen::VectorXd& u) const {
   w.noalias() = J_.transpose() * c;
   // w(0..q-1) <- y1 = R^{-T} b; w(q..) <- y2 = -w2; x = J y.
-  auto y1 = w.head(q_);
-  u.head(q_) = y1;  // keep w1 for the multipliers
-  y1 = b.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().transpose().solveInPlace(y1);
+  u.head(q_) = w.head(q_);  // keep w1 for the multipliers
+  w.head(q_) = b.head(q_);
+  SolveUpperTransposed(w);
   w.tail(n_ - q_) = -w.tail(n_ - q_);
   x.noalias() = J_ * w;
-  u.head(q_) += y1;
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u.head(q_));
+  u.head(q_) += w.head(q_);
+  SolveUpper(u);
 }
 
 }  // namespace overtake::qp

@@ -39,6 +39,10 @@ class ActiveSetFactorization {
                                    Eigen::VectorXd& x, Eigen::VectorXd& u) const;
 
  private:
+  // v(0..q-1) <- R^{-1} v(0..q-1) and R^{-T} v(0..q-1) (the rest of v is untouched).
+  void SolveUpper(Eigen::VectorXd& v) const;
+  void SolveUpperTransposed(Eigen::VectorXd& v) const;
+
   int n_ = 0;
   int q_ = 0;
   Eigen::MatrixXd J_;

@@ -45,6 +45,7 @@ bool ActiveSetSolver::FactorizeIfChanged(const Eigen::MatrixXd& P) {
   J0_.setIdentity(n, n);
   cholesky_.matrixU().solveInPlace(J0_);  // L' J0 = I
   hessian_valid_ = true;
+  ++j0_stamp_;
   return true;
 }
 
@@ -111,7 +112,7 @@ const QpResult& ActiveSetSolver::Solve(const QpProblem& problem, const WorkingSe
   proximal_limit_ = false;
   DualStatus status;
   if (rho_ == 0.0) {
-    status = dual_.Solve(constraints_, J0_, problem.q, warm_, settings_, settings_.max_iterations, &iterations);
+    status = dual_.Solve(constraints_, J0_, j0_stamp_, problem.q, warm_, settings_, settings_.max_iterations, &iterations);
   } else {
     status = SolveProximal(problem, primal_guess, &iterations);
   }
@@ -144,7 +145,7 @@ DualStatus ActiveSetSolver::SolveProximal(const QpProblem& problem, const Eigen:
     // Proximal subproblem: min 1/2 x'(P + rho I)x + (q - rho x_k)'x.
     linear_ = problem.q - rho_ * center_;
     const DualStatus status =
-        k == 0 ? dual_.Solve(constraints_, J0_, linear_, warm_, settings_, settings_.max_iterations, iterations)
+        k == 0 ? dual_.Solve(constraints_, J0_, j0_stamp_, linear_, warm_, settings_, settings_.max_iterations, iterations)
                : dual_.Resolve(constraints_, linear_, settings_, settings_.max_iterations, iterations);
     result_.proximal_iterations = k + 1;
     if (status != DualStatus::kOptimal) return status;

@@ -22,6 +22,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "solvers/qp/constraint_set.h"
@@ -58,6 +59,7 @@ class ActiveSetSolver {
   QpSettings settings_;
   QpResult result_;
   bool hessian_valid_ = false;
+  std::uint64_t j0_stamp_ = 0;  // incremented by every factorization: identifies J0_
   double rho_ = 0.0;
   bool unbounded_ = false;       // last Solve found a recession direction
   bool proximal_limit_ = false;  // last Solve ran out of proximal iterations

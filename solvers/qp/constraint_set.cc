@@ -4,20 +4,60 @@
 #include <string>
 
 namespace overtake::qp {
+namespace {
+
+// a(j) == b(j) for every j, compared as doubles (so a copied row equals its source).
+template <typename RowA, typename RowB>
+bool SameCoefficients(const RowA& a, const RowB& b) {
+  for (Eigen::Index j = 0; j < a.size(); ++j) {
+    if (a(j) != b(j)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void ConstraintSet::Reshape(int n, int m) {
+  n_ = n;
+  m_ = m;
+  lower_.assign(n + m, 0.0);
+  upper_.assign(n + m, 0.0);
+  inverse_norm_.assign(n + m, 1.0);
+  rows_.resize(m, n);
+  row_copied_.assign(m, false);
+  row_stamp_.assign(m, 0);
+  nonzero_count_.assign(m, 0);
+  nonzero_col_.assign(static_cast<std::size_t>(m) * n, 0);
+  nonzero_value_.assign(static_cast<std::size_t>(m) * n, 0.0);
+  live_rows_.reserve(m);
+  equalities_.reserve(n + m);
+}
+
+void ConstraintSet::UpdateRow(const QpProblem& problem, int r) {
+  if (row_copied_[r] && SameCoefficients(rows_.row(r), problem.A.row(r))) return;
+  rows_.row(r) = problem.A.row(r);
+  int count = 0;
+  const std::size_t offset = static_cast<std::size_t>(r) * n_;
+  for (int j = 0; j < n_; ++j) {
+    if (rows_(r, j) == 0.0) continue;
+    nonzero_col_[offset + count] = j;
+    nonzero_value_[offset + count] = rows_(r, j);
+    ++count;
+  }
+  nonzero_count_[r] = count;
+  const double norm = rows_.row(r).norm();
+  inverse_norm_[n_ + r] = norm > 0.0 ? 1.0 / norm : 0.0;
+  row_copied_[r] = true;
+  row_stamp_[r] = next_stamp_++;
+}
 
 bool ConstraintSet::Build(const QpProblem& problem, std::string* why) {
-  n_ = problem.num_variables();
+  const int n = problem.num_variables();
   const int m = problem.num_rows();
-  lower_.resize(n_ + m);
-  upper_.resize(n_ + m);
-  inverse_norm_.resize(n_ + m);
+  if (n != n_ || m != m_) Reshape(n, m);
   live_rows_.clear();
   equalities_.clear();
-  row_start_.assign(m + 1, 0);
-  nonzero_col_.clear();
-  nonzero_value_.clear();
-  if (rows_.rows() < m || rows_.cols() != n_) rows_.resize(std::max<Eigen::Index>(m, rows_.rows()), n_);
-  for (int c = 0; c < n_ + m; ++c) {
+  for (int c = 0; c < n_ + m_; ++c) {
     const bool is_row = c >= n_;
     lower_[c] = is_row ? problem.row_lower(c - n_) : problem.lower(c);
     upper_[c] = is_row ? problem.row_upper(c - n_) : problem.upper(c);
@@ -26,21 +66,10 @@ bool ConstraintSet::Build(const QpProblem& problem, std::string* why) {
              " has lower bound > upper bound";
       return false;
     }
-    if (is_row) row_start_[c - n_ + 1] = row_start_[c - n_];
-    if (is_row && IsSwitchedOff(lower_[c], upper_[c])) continue;
     if (is_row) {
-      rows_.row(c - n_) = problem.A.row(c - n_);
-      for (int j = 0; j < n_; ++j) {
-        if (rows_(c - n_, j) == 0.0) continue;
-        nonzero_col_.push_back(j);
-        nonzero_value_.push_back(rows_(c - n_, j));
-        ++row_start_[c - n_ + 1];
-      }
-      const double norm = rows_.row(c - n_).norm();
-      inverse_norm_[c] = norm > 0.0 ? 1.0 / norm : 0.0;
+      if (IsSwitchedOff(lower_[c], upper_[c])) continue;
+      UpdateRow(problem, c - n_);
       live_rows_.push_back(c - n_);
-    } else {
-      inverse_norm_[c] = 1.0;
     }
     if (IsEquality(c)) equalities_.push_back(c);
   }
@@ -58,34 +87,39 @@ void ConstraintSet::ProjectNormal(ConstraintRef ref, const Eigen::MatrixXd& J, E
     d = J.row(ref.index).transpose();
   } else if (const int r = ref.index - n_; IsSparse(r)) {
     d.setZero();
-    for (int k = row_start_[r]; k < row_start_[r + 1]; ++k) d += nonzero_value_[k] * J.row(nonzero_col_[k]).transpose();
+    const std::size_t offset = static_cast<std::size_t>(r) * n_;
+    for (int k = 0; k < nonzero_count_[r]; ++k) {
+      d += nonzero_value_[offset + k] * J.row(nonzero_col_[offset + k]).transpose();
+    }
   } else {
     d.noalias() = J.transpose() * rows_.row(r).transpose();
   }
   if (ref.side > 0) d = -d;
 }
 
+void ConstraintSet::Consider(int c, double activity, double primal_tolerance, Violation& worst,
+                             double& worst_scaled) const {
+  for (const signed char side : {static_cast<signed char>(-1), static_cast<signed char>(1)}) {
+    const double bound = side < 0 ? lower_[c] : upper_[c];
+    if (!std::isfinite(bound)) continue;
+    const double amount = side * (activity - bound);
+    if (amount <= primal_tolerance * std::max(1.0, std::abs(bound))) continue;
+    const double scaled = amount * inverse_norm_[c];
+    if (scaled > worst_scaled || (!worst.found && amount > 0.0)) {
+      worst_scaled = scaled;
+      worst = {{c, side}, amount, true};
+    }
+  }
+}
+
 Violation ConstraintSet::MostViolated(const Eigen::VectorXd& x, double primal_tolerance) const {
   Violation worst;
   double worst_scaled = 0.0;
-  auto consider = [&](int c, double activity) {
-    for (const signed char side : {static_cast<signed char>(-1), static_cast<signed char>(1)}) {
-      const double bound = side < 0 ? lower_[c] : upper_[c];
-      if (!std::isfinite(bound)) continue;
-      const double amount = side * (activity - bound);
-      if (amount <= primal_tolerance * std::max(1.0, std::abs(bound))) continue;
-      const double scaled = amount * inverse_norm_[c];
-      if (scaled > worst_scaled || (!worst.found && amount > 0.0)) {
-        worst_scaled = scaled;
-        worst = {{c, side}, amount, true};
-      }
-    }
-  };
   for (int j = 0; j < n_; ++j) {
-    if (!IsEquality(j)) consider(j, x(j));
+    if (!IsEquality(j)) Consider(j, x(j), primal_tolerance, worst, worst_scaled);
   }
   for (const int r : live_rows_) {
-    if (!IsEquality(n_ + r)) consider(n_ + r, RowDot(r, x));
+    if (!IsEquality(n_ + r)) Consider(n_ + r, RowDot(r, x), primal_tolerance, worst, worst_scaled);
   }
   return worst;
 }
@@ -93,7 +127,8 @@ Violation ConstraintSet::MostViolated(const Eigen::VectorXd& x, double primal_to
 double ConstraintSet::RowDot(int r, const Eigen::VectorXd& x) const {
   if (!IsSparse(r)) return rows_.row(r).dot(x);
   double sum = 0.0;
-  for (int k = row_start_[r]; k < row_start_[r + 1]; ++k) sum += nonzero_value_[k] * x(nonzero_col_[k]);
+  const std::size_t offset = static_cast<std::size_t>(r) * n_;
+  for (int k = 0; k < nonzero_count_[r]; ++k) sum += nonzero_value_[offset + k] * x(nonzero_col_[offset + k]);
   return sum;
 }
 

@@ -1,5 +1,7 @@
 #include "solvers/qp/dual_active_set.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -65,9 +67,25 @@ void DualActiveSet::DropNegativeMultipliers(const ConstraintSet& constraints, co
   }
 }
 
-DualStatus DualActiveSet::Solve(const ConstraintSet& constraints, const Eigen::MatrixXd& J0,
-                                const Eigen::VectorXd& c, std::span<const ConstraintRef> warm,
-                                const QpSettings& settings, int budget, int* iterations) {
+void DualActiveSet::SeedKey(const ConstraintSet& constraints, std::uint64_t j0_stamp,
+                            std::span<const ConstraintRef> warm, double dependence_tolerance,
+                            std::vector<std::uint64_t>& key) const {
+  key.clear();
+  key.push_back(j0_stamp);
+  key.push_back(std::bit_cast<std::uint64_t>(dependence_tolerance));
+  auto add = [&](ConstraintRef ref, bool equality) {
+    const int side = equality ? 0 : ref.side + 2;  // 0 equality, 1 lower, 3 upper
+    key.push_back(static_cast<std::uint64_t>(ref.index) << 2 | static_cast<std::uint64_t>(side));
+    key.push_back(constraints.NormalStamp(ref.index));
+  };
+  for (const int e : constraints.equalities()) add({e, -1}, true);
+  for (const ConstraintRef ref : warm) {
+    if (!constraints.IsEquality(ref.index)) add(ref, false);
+  }
+}
+
+bool DualActiveSet::Seed(const ConstraintSet& constraints, const Eigen::MatrixXd& J0, const Eigen::VectorXd& c,
+                         std::span<const ConstraintRef> warm, const QpSettings& settings) {
   factorization_.Reset(J0);
   active_.clear();
   bool skipped_equality = false;
@@ -82,12 +100,36 @@ DualStatus DualActiveSet::Solve(const ConstraintSet& constraints, const Eigen::M
       const double gap = std::abs(constraints.Activity(e, x_) - bound);
       if (gap > settings.primal_tolerance * std::max(1.0, std::abs(bound))) {
         blocking_ = {e, -1};
-        return DualStatus::kInfeasible;
+        return false;
       }
     }
   }
   for (const ConstraintRef ref : warm) {
     if (!constraints.IsEquality(ref.index)) TryAppend(constraints, ref, false, settings.dependence_tolerance);
+  }
+  return true;
+}
+
+DualStatus DualActiveSet::Solve(const ConstraintSet& constraints, const Eigen::MatrixXd& J0, std::uint64_t j0_stamp,
+                                const Eigen::VectorXd& c, std::span<const ConstraintRef> warm,
+                                const QpSettings& settings, int budget, int* iterations) {
+  SeedKey(constraints, j0_stamp, warm, settings.dependence_tolerance, key_);
+  if (j0_stamp != 0 && key_ == seed_key_) {
+    factorization_ = seed_factorization_;
+    active_ = seed_active_;
+    // The right-hand sides are the bounds, which the key does not cover.
+    for (int k = 0; k < factorization_.size(); ++k) rhs_(k) = constraints.Rhs(active_[k].ref);
+  } else {
+    seed_key_.clear();
+    if (!Seed(constraints, J0, c, warm, settings)) return DualStatus::kInfeasible;
+    const auto appended_equalities =
+        std::count_if(active_.begin(), active_.end(), [](const ActiveConstraint& a) { return a.equality; });
+    if (j0_stamp != 0 && appended_equalities == static_cast<std::ptrdiff_t>(constraints.equalities().size())) {
+      // Every equality went in, so no consistency check depends on the bounds: cache the seed.
+      seed_key_ = key_;
+      seed_factorization_ = factorization_;
+      seed_active_ = active_;
+    }
   }
   return Resolve(constraints, c, settings, budget, iterations);
 }

@@ -9,9 +9,15 @@
 //   n_p = N r with r <= 0 on inequalities: a Farkas certificate that p cannot be satisfied.
 // Warm start: the given constraints are put in the working set as equalities, then the negative
 // multipliers are dropped one at a time (each time re-solving), which restores the invariant.
+// Seed cache: the factorization reached after putting the equalities and `warm` in (O(q n^2) of
+// Givens rotations) is kept, keyed on the J0 it started from, the constraints tried in order and
+// their normals' stamps; a later Solve with the same key (branch-and-bound siblings start from
+// the same parent working set, only bounds differ) copies it (O(n^2)) instead. The rotations are
+// a function of the key alone, so the copy is bitwise the factorization they would produce.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -34,8 +40,10 @@ class DualActiveSet {
 
   // Starts from J0 with the problem's equalities and then `warm` in the working set (constraints
   // that are dependent or absent are skipped). `iterations` counts adds + drops, capped by `budget`.
-  DualStatus Solve(const ConstraintSet& constraints, const Eigen::MatrixXd& J0, const Eigen::VectorXd& c,
-                   std::span<const ConstraintRef> warm, const QpSettings& settings, int budget, int* iterations);
+  // `j0_stamp` identifies J0: equal stamps promise bitwise equal J0 (0: no promise, no seed cache).
+  DualStatus Solve(const ConstraintSet& constraints, const Eigen::MatrixXd& J0, std::uint64_t j0_stamp,
+                   const Eigen::VectorXd& c, std::span<const ConstraintRef> warm, const QpSettings& settings,
+                   int budget, int* iterations);
   // Same, but keeps the working set and factorization of the previous call (only c changed).
   DualStatus Resolve(const ConstraintSet& constraints, const Eigen::VectorXd& c, const QpSettings& settings,
                      int budget, int* iterations);
@@ -48,6 +56,14 @@ class DualActiveSet {
   ConstraintRef blocking() const { return blocking_; }
 
  private:
+  // The key of the seed: J0's stamp, then per constraint tried (equalities, then warm) its index,
+  // side and normal stamp (side 0 marks an equality).
+  void SeedKey(const ConstraintSet& constraints, std::uint64_t j0_stamp, std::span<const ConstraintRef> warm,
+               double dependence_tolerance, std::vector<std::uint64_t>& key) const;
+  // Puts the equalities and then `warm` into the working set; false if a dependent equality is
+  // inconsistent (blocking_ names it).
+  bool Seed(const ConstraintSet& constraints, const Eigen::MatrixXd& J0, const Eigen::VectorXd& c,
+            std::span<const ConstraintRef> warm, const QpSettings& settings);
   // Appends ref unless its normal depends on the working set (|J2'n| <= dependence_tolerance |J'n|).
   bool TryAppend(const ConstraintSet& constraints, ConstraintRef ref, bool equality, double dependence_tolerance);
   void Remove(int k);
@@ -66,6 +82,10 @@ class DualActiveSet {
   std::vector<ActiveConstraint> active_;
   Eigen::VectorXd x_, u_, d_, z_, r_, w_, rhs_;
   ConstraintRef blocking_;
+  // Seed cache (see the top of this file).
+  std::vector<std::uint64_t> key_, seed_key_;
+  ActiveSetFactorization seed_factorization_;
+  std::vector<ActiveConstraint> seed_active_;
 };
 
 }  // namespace overtake::qp

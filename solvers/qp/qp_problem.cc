@@ -7,6 +7,11 @@ namespace {
 
 bool HasNaN(const Eigen::VectorXd& v) { return v.hasNaN(); }
 
+// Every entry finite: x * 0 is 0 for finite x and NaN for ±inf and NaN, so the sum is NaN iff some
+// entry is not finite (one vectorized pass, unlike Eigen's allFinite which forms x - x first).
+bool AllFinite(const Eigen::MatrixXd& m) { return !std::isnan((m.array() * 0.0).sum()); }
+bool AllFinite(const Eigen::VectorXd& v) { return !std::isnan((v.array() * 0.0).sum()); }
+
 }  // namespace
 
 bool QpProblem::IsWellFormed(std::string* why) const {
@@ -16,7 +21,7 @@ bool QpProblem::IsWellFormed(std::string* why) const {
   if (A.cols() != n && m > 0) return *why = "A must have n columns", false;
   if (row_lower.size() != m || row_upper.size() != m) return *why = "row bounds must have A.rows() entries", false;
   if (lower.size() != n || upper.size() != n) return *why = "variable bounds must have n entries", false;
-  if (!P.allFinite() || !q.allFinite() || !A.allFinite()) return *why = "P, q and A must be finite", false;
+  if (!AllFinite(P) || !AllFinite(q) || !AllFinite(A)) return *why = "P, q and A must be finite", false;
   if (HasNaN(row_lower) || HasNaN(row_upper) || HasNaN(lower) || HasNaN(upper)) return *why = "NaN bound", false;
   return true;
 }

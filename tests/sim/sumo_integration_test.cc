@@ -1,0 +1,160 @@
+// Closed-loop SUMO runs of `overtake simulate`, each in its own process (libsumo is one
+// simulation per process). Short enough for CI: a few seconds each on 2 cores.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempRoot() {
+  static const fs::path root = [] {
+    fs::path p = fs::temp_directory_path() / ("overtake_sim_it_" + std::to_string(::getpid()));
+    fs::create_directories(p);
+    return p;
+  }();
+  return root;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `overtake simulate` with the demo config as base plus `sets`; returns metrics.json.
+nlohmann::json Simulate(const std::string& name, const std::vector<std::string>& sets,
+                        const std::string& config = "experiments/configs/demo.toml") {
+  const fs::path out = TempRoot() / name;
+  std::string cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR + "/" +
+                    config + "' --out '" + out.string() + "'";
+  for (const std::string& s : sets) cmd += " --set '" + s + "'";
+  cmd += " > '" + (TempRoot() / (name + ".stdout")).string() + "' 2> '" + (TempRoot() / (name + ".stderr")).string() + "'";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(rc, 0) << cmd << "\n" << ReadFile(TempRoot() / (name + ".stderr"));
+  if (rc != 0) return nlohmann::json::object();
+  return nlohmann::json::parse(ReadFile(out / "metrics.json"));
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+const std::vector<std::string> kScene = {"sim.warmup=0", "traffic.flow=0", "sim.trajectory_interval=0.5"};
+
+std::vector<std::string> With(std::vector<std::string> base, const std::vector<std::string>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+TEST(SumoClosedLoop, OvertakesOneSlowHdvOnAClearRoad) {
+  const nlohmann::json m = Simulate("clear", With(kScene, {"sim.duration=60",
+                                                           R"(traffic.scenario=["cav:ab:50:12", "hdv:ab:120:6"])"}));
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m["attempts"], 1);
+  EXPECT_EQ(m["successes"], 1);
+  EXPECT_EQ(m["cav_collisions"], 0);
+  EXPECT_EQ(m["collisions_total"], 0);
+  EXPECT_EQ(m["fallbacks"], 0);
+  EXPECT_GT(m["mean_speed_cav"].get<double>(), 18.0);
+  const auto events = ReadCsv(TempRoot() / "clear" / "events.csv");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1][7], "success");
+  EXPECT_LT(std::stod(events[1][2]), 15.0);  // it goes at once
+}
+
+TEST(SumoClosedLoop, WaitsForDenseOncomingTrafficThenOvertakes) {
+  // Oncoming platoon: 8 HDVs 40 m apart at 10 m/s, the nearest 70 m ahead of the CAV.
+  std::string scenario = R"(traffic.scenario=["cav:ab:50:10", "hdv:ab:100:6")";
+  for (int i = 0; i < 8; ++i) scenario += ", \"hdv:ba:" + std::to_string(1600 + 40 * i) + ":10\"";
+  scenario += "]";
+  const nlohmann::json m = Simulate("dense", With(kScene, {"sim.duration=90", scenario}));
+  ASSERT_FALSE(m.empty());
+  EXPECT_GE(m["successes"].get<int>(), 1);
+  EXPECT_EQ(m["cav_collisions"], 0);
+  const auto events = ReadCsv(TempRoot() / "dense" / "events.csv");
+  ASSERT_GE(events.size(), 2u);
+  // The last oncoming HDV (x = 400) meets the CAV after about 350 / 16 = 22 s: it waits.
+  EXPECT_GT(std::stod(events[1][2]), 18.0);
+  bool success = false;
+  for (size_t i = 1; i < events.size(); ++i) success |= events[i][7] == "success";
+  EXPECT_TRUE(success);
+}
+
+class MixedTraffic : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MixedTraffic, TwoMinutesWithoutCavCollisions) {
+  const nlohmann::json m = Simulate("mixed_" + GetParam(), {"sim.duration=120", "sim.warmup=0", "cav.mode=" + GetParam()});
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
+  EXPECT_GT(m["cavs"].get<int>(), 3);
+  EXPECT_EQ(m["mode"], GetParam());
+  for (const char* f : {"config.toml", "metrics.json", "timing.json", "events.csv", "solves.csv", "trajectories.csv"})
+    EXPECT_TRUE(fs::exists(TempRoot() / ("mixed_" + GetParam()) / f)) << f;
+  const nlohmann::json timing = nlohmann::json::parse(ReadFile(TempRoot() / ("mixed_" + GetParam()) / "timing.json"));
+  for (const char* k : {"mean", "std", "p50", "p99", "max"}) EXPECT_TRUE(timing["solve_ms"]["bnb"].contains(k)) << k;
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, MixedTraffic, ::testing::Values("single", "cooperative", "global"));
+
+TEST(SumoClosedLoop, SameConfigAndSeedGiveIdenticalMetrics) {
+  const std::vector<std::string> sets = {"sim.duration=90", "sim.seed=11"};
+  Simulate("det_a", sets);
+  Simulate("det_b", sets);
+  const std::string a = ReadFile(TempRoot() / "det_a" / "metrics.json");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, ReadFile(TempRoot() / "det_b" / "metrics.json"));
+}
+
+TEST(SumoClosedLoop, HdvMeanSpeedIsCalibrated) {
+  // HDVs only at the paper's configured mean speed of 10 m/s.
+  const nlohmann::json m = Simulate("hdv", {"sim.duration=600", "sim.warmup=200", "traffic.penetration=0",
+                                            "sim.trajectory_interval=0"},
+                                    "experiments/configs/paper.toml");
+  ASSERT_FALSE(m.empty());
+  EXPECT_NEAR(m["mean_speed_hdv"].get<double>(), 10.0, 0.5);
+  EXPECT_EQ(m["cavs"], 0);
+}
+
+TEST(SumoClosedLoop, DumpsInstancesAndFailsCleanlyOnAnUnknownKey) {
+  const fs::path dump = TempRoot() / "dump";
+  const nlohmann::json m = Simulate("dumped", With(kScene, {"sim.duration=10",
+                                                            R"(traffic.scenario=["cav:ab:50:12"])"}));
+  ASSERT_FALSE(m.empty());
+  const std::string cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR +
+                          "/experiments/configs/demo.toml' --out '" + (TempRoot() / "dumped").string() +
+                          "' --set sim.nonsense=1 > /dev/null 2>&1";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  // The earlier results are untouched.
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(TempRoot() / "dumped" / "metrics.json")), m);
+  const std::string dump_cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR +
+                               "/experiments/configs/demo.toml' --out '" + (TempRoot() / "dumped2").string() +
+                               "' --set sim.duration=5 --set sim.warmup=0 --set traffic.flow=0"
+                               " --set 'traffic.scenario=[\"cav:ab:50:12\"]' --dump-instances '" + dump.string() +
+                               "' --dump-every 2 > /dev/null 2>&1";
+  EXPECT_EQ(std::system(dump_cmd.c_str()), 0);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dump)) files += e.path().extension() == ".json";
+  const auto solves = ReadCsv(TempRoot() / "dumped2" / "solves.csv");
+  EXPECT_EQ(files, static_cast<int>((solves.size() - 1 + 1) / 2));
+  EXPECT_GT(files, 0);
+}
+
+}  // namespace
