@@ -4,11 +4,12 @@ set -euo pipefail
 build_dir=${1:-build}
 bin="$build_dir/bin"
 mkdir -p out/bench
+# Extra instance folders (e.g. a fresh --dump-instances folder) can be passed as arguments.
 extra=()
-[ -d out/sim-instances ] && extra+=(--instances=out/sim-instances)
-echo "== backend latency (data/instances${extra:+ and out/sim-instances}) =="
+for dir in "${@:2}"; do extra+=(--instances="$dir"); done
+echo "== backend latency (data/instances, data/sim-instances/h20 ${extra[*]}) =="
 "$bin/backend_latency_benchmark" "${extra[@]}" --benchmark_min_time=0.05 \
-  --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | tail -n 12
+  --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | sed -n '/Per-instance median/,$p'
 echo "== QP solver =="
 "$bin/qp_benchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out=out/bench/qp.json --benchmark_out_format=json | tee out/bench/qp.txt | grep -E "median|Benchmark"

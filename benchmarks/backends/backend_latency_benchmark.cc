@@ -1,5 +1,6 @@
-// Solve latency of the backends on instance sets (default: data/instances, plus any
-// directory given with --instances=DIR, e.g. instances dumped from the simulation).
+// Solve latency of the backends on instance sets (default: data/instances, the generated
+// set, and data/sim-instances/h20, instances dumped from closed-loop runs; more with
+// --instances=DIR, and --backends=a,b to choose backends).
 //
 // Google Benchmark times one solve of each instance per backend (BM_Solve/<backend>/<i>);
 // after the run a table gives, per backend and set, the distribution over instances of the
@@ -39,7 +40,7 @@ struct Sample {
 std::map<std::string, std::map<std::string, std::vector<Sample>>> g_samples;
 
 InstanceSet LoadSet(const fs::path& dir) {
-  InstanceSet set{dir.filename().string(), {}};
+  InstanceSet set{(dir.parent_path().filename() / dir.filename()).string(), {}};
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".json") files.push_back(e.path());
@@ -73,7 +74,7 @@ double Percentile(std::vector<double> v, double q) {
 
 void PrintSummary() {
   std::printf("\nPer-instance median solve time (ms), distribution over instances\n");
-  std::printf("%-12s %-14s %5s %9s %9s %9s %9s %8s %8s %10s %12s\n", "backend", "set", "n", "median", "p90",
+  std::printf("%-12s %-20s %5s %9s %9s %9s %9s %8s %8s %10s %12s\n", "backend", "set", "n", "median", "p90",
               "p99", "max", "nodes50", "optimal", "x bnb p50", "p99/budget");
   std::map<std::string, double> bnb_median;
   for (const auto& [set, samples] : g_samples["bnb"]) {
@@ -92,7 +93,7 @@ void PrintSummary() {
       }
       const double p50 = Percentile(med, 0.5), p99 = Percentile(med, 0.99);
       const double ratio = bnb_median.count(set) && bnb_median[set] > 0 ? p50 / bnb_median[set] : 0.0;
-      std::printf("%-12s %-14s %5zu %9.4f %9.4f %9.4f %9.4f %8.0f %4d/%-3zu %10.1f %12.2e\n", backend.c_str(),
+      std::printf("%-12s %-20s %5zu %9.4f %9.4f %9.4f %9.4f %8.0f %4d/%-3zu %10.1f %12.2e\n", backend.c_str(),
                   set.c_str(), samples.size(), p50, Percentile(med, 0.9), p99,
                   *std::max_element(med.begin(), med.end()), Percentile(nodes, 0.5), optimal, samples.size(), ratio,
                   p99 / kControlBudgetMs);
@@ -104,7 +105,7 @@ void PrintSummary() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<fs::path> dirs{OVERTAKE_INSTANCE_DIR};
+  std::vector<fs::path> dirs{OVERTAKE_DATA_DIR "/instances", OVERTAKE_DATA_DIR "/sim-instances/h20"};
   std::vector<std::string> backends{"bnb", "enum", "ipopt-round", "nlopt-round"};
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {

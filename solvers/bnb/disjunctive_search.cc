@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 namespace overtake::solvers::bnb {
 namespace {
@@ -15,6 +13,8 @@ constexpr double kInheritTolerance = 1e-9;
 // Rows per step after the H rate rows: R0 = s(j) in the hull, or in the option's own-lane gap or
 // interval; R1 = s(j) - f u(j) >= low and R2 = s(j) + f u(j) <= high for an oncoming gap.
 constexpr int kRowsPerStep = 3;
+// Widening (m) of propagated position bounds, so that rounding never cuts a feasible plan.
+constexpr double kPropagationSlack = 1e-7;
 
 }  // namespace
 
@@ -25,44 +25,87 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
       limits_(limits),
       model_(instance, kRowsPerStep * instance.horizon) {
   const int horizon = instance.horizon;
-  forced_after_.assign(horizon + 1, 0);
-  for (int j = horizon - 1; j >= 0; --j) forced_after_[j] = forced_after_[j + 1] + (options_.lane_forced[j + 1] ? 1 : 0);
   children_.resize(horizon + 1);
   order_.resize(horizon + 1);
   for (int j = 1; j <= horizon; ++j) {
     children_[j].resize(options_.options[j].size());
     order_[j].reserve(options_.options[j].size());
+    const int r = model_.FirstExtraRow() + kRowsPerStep * (j - 1);
+    model_.SetPositionRow(r, j, 0.0, -kInf, kInf);
+    model_.ClearRow(r + 1);
+    model_.ClearRow(r + 2);
   }
   path_.assign(horizon + 1, -1);
-  for (int j = 1; j <= horizon; ++j) RestoreStep(j);
 }
 
-void DisjunctiveSearch::RestoreStep(int j) {
-  const int r = model_.FirstExtraRow() + kRowsPerStep * (j - 1);
-  model_.SetPositionRow(r, j, 0.0, options_.hull_low[j], options_.hull_high[j]);
-  model_.ClearRow(r + 1);
-  model_.ClearRow(r + 2);
+bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const {
+  const int horizon = instance_.horizon;
+  b->low[j] = std::max(b->low[j], option.range_low - kPropagationSlack);
+  b->high[j] = std::min(b->high[j], option.range_high + kPropagationSlack);
+  if (b->low[j] > b->high[j]) return false;
+  b->forced_after = 0;
+  for (int i = j + 1; i <= horizon; ++i) {
+    const double reach_low = b->low[i - 1] + options_.advance_min[i];
+    const double reach_high = b->high[i - 1] + options_.advance_max[i];
+    double low = kInf, high = -kInf;
+    bool own_lane = false;
+    for (const StepOption& o : options_.options[i]) {
+      if (o.range_low > reach_high + kPropagationSlack || o.range_high < reach_low - kPropagationSlack) continue;
+      low = std::min(low, std::max(o.range_low, reach_low));
+      high = std::max(high, std::min(o.range_high, reach_high));
+      own_lane = own_lane || o.lane == formulation::kOwnLane;
+    }
+    if (low > high + kPropagationSlack) return false;  // no option qualified
+    b->low[i] = std::max(b->low[i], low - kPropagationSlack);
+    b->high[i] = std::min(b->high[i], high + kPropagationSlack);
+    b->forced_after += own_lane ? 0 : 1;
+  }
+  return true;
 }
 
-void DisjunctiveSearch::ApplyOption(int j, const StepOption& option) {
-  const int r = model_.FirstExtraRow() + kRowsPerStep * (j - 1);
-  model_.SetPositionRow(r, j, 0.0, option.s_low, option.s_high);
-  if (option.lane == formulation::kOwnLane) return;
-  const double f = options_.ego_speed_factor;
-  model_.SetPositionRow(r + 1, j, -f, option.low, kInf);
-  model_.SetPositionRow(r + 2, j, f, -kInf, option.high);
+void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b) {
+  const int horizon = instance_.horizon;
+  const int first = model_.FirstExtraRow();
+  if (option != nullptr) {
+    const int r = first + kRowsPerStep * (j - 1);
+    model_.SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
+    if (option->lane == formulation::kOncomingLane) {
+      const double f = options_.ego_speed_factor;
+      model_.SetPositionRow(r + 1, j, -f, option->low, kInf);
+      model_.SetPositionRow(r + 2, j, f, -kInf, option->high);
+    } else {
+      model_.ClearRow(r + 1);
+      model_.ClearRow(r + 2);
+    }
+  }
+  for (int i = option != nullptr ? j + 1 : std::max(j, 1); i <= horizon; ++i) {
+    const int r = first + kRowsPerStep * (i - 1);
+    model_.SetPositionRowBounds(r, b.low[i], b.high[i]);
+    if (option == nullptr && i == j) {
+      model_.ClearRow(r + 1);
+      model_.ClearRow(r + 2);
+    }
+  }
 }
 
-bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Eigen::VectorXd& x) const {
+bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds& b, const Eigen::VectorXd& x) const {
   const double s = model_.Position(j, x);
-  if (s < option.s_low - kInheritTolerance || s > option.s_high + kInheritTolerance) return false;
-  if (option.lane == formulation::kOwnLane) return true;
-  const double fu = options_.ego_speed_factor * x(j - 1);
-  return s - fu >= option.low - kInheritTolerance && s + fu <= option.high + kInheritTolerance;
+  if (s < std::max(option.s_low, b.low[j]) - kInheritTolerance ||
+      s > std::min(option.s_high, b.high[j]) + kInheritTolerance)
+    return false;
+  if (option.lane == formulation::kOncomingLane) {
+    const double fu = options_.ego_speed_factor * x(j - 1);
+    if (s - fu < option.low - kInheritTolerance || s + fu > option.high + kInheritTolerance) return false;
+  }
+  for (int i = j + 1; i <= instance_.horizon; ++i) {
+    const double si = model_.Position(i, x);
+    if (si < b.low[i] - kInheritTolerance || si > b.high[i] + kInheritTolerance) return false;
+  }
+  return true;
 }
 
-double DisjunctiveSearch::Bound(double qp_objective, int lanes_used, int depth) const {
-  return qp_objective + model_.constant() + instance_.weights.lane * (lanes_used + forced_after_[depth]);
+double DisjunctiveSearch::Bound(double qp_objective, int lanes_used, int forced_after) const {
+  return qp_objective + model_.constant() + instance_.weights.lane * (lanes_used + forced_after);
 }
 
 double DisjunctiveSearch::PruneLevel() const {
@@ -78,6 +121,7 @@ bool DisjunctiveSearch::LimitReached() {
 
 SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation::Plan* incumbent,
                                     double incumbent_objective) {
+  const int horizon = instance_.horizon;
   deadline_ = &deadline;
   result_ = SearchResult{};
   pruned_min_ = kInf;
@@ -87,30 +131,37 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
     result_.plan = *incumbent;
     result_.objective = incumbent_objective;
   }
-  for (int j = 1; j <= instance_.horizon; ++j)
-    if (options_.options[j].empty()) {
-      result_.complete = true;
-      result_.bound = kInf;
-      result_.message = "step " + std::to_string(j) + " has no reachable position outside every safety interval";
-      return result_;
-    }
-  const qp::QpResult& root = solver_.Solve(model_.problem());
-  ++result_.nodes;
-  if (root.status == qp::QpStatus::kInfeasible) {
+  auto proven_infeasible = [&](std::string why) {
     result_.complete = true;
     result_.bound = kInf;
-    result_.message = "the root relaxation is infeasible";
+    result_.message = std::move(why);
     return result_;
-  }
-  if (root.status != qp::QpStatus::kOptimal) {
+  };
+  for (int j = 1; j <= horizon; ++j)
+    if (options_.options[j].empty())
+      return proven_infeasible("step " + std::to_string(j) + " has no reachable position outside every safety interval");
+
+  Node root;
+  root.bounds.low.assign(horizon + 1, -kInf);
+  root.bounds.high.assign(horizon + 1, kInf);
+  root.bounds.low[0] = root.bounds.high[0] = instance_.ego.s;
+  // Step 0 is the fixed start: an option spanning every position lets Narrow propagate from it.
+  const StepOption start{formulation::kOwnLane, -kInf, kInf, -kInf, kInf, instance_.ego.s, instance_.ego.s};
+  if (!Narrow(0, start, &root.bounds)) return proven_infeasible("the reachable positions leave every option of some step");
+  SetRows(1, nullptr, root.bounds);
+  const qp::QpResult& relaxation = solver_.Solve(model_.problem());
+  ++result_.nodes;
+  if (relaxation.status == qp::QpStatus::kInfeasible) return proven_infeasible("the root relaxation is infeasible");
+  if (relaxation.status != qp::QpStatus::kOptimal) {
     result_.certified = false;
-    result_.message = "root QP: " + root.message;
+    result_.message = "root QP: " + relaxation.message;
     return result_;
   }
-  const Eigen::VectorXd x = root.x;
-  const qp::WorkingSet working_set = root.working_set;
-  const double root_objective = root.objective;
-  Dive(0, x, working_set, root_objective, 0);
+  root.x = relaxation.x;
+  root.working_set = relaxation.working_set;
+  root.qp_objective = relaxation.objective;
+  root.bound = Bound(root.qp_objective, 0, root.bounds.forced_after);
+  Dive(0, root);
 
   result_.complete = !stopped_;
   // Every node was explored or cut off at a bound >= pruned_min_ (or, when stopped, still open).
@@ -118,16 +169,13 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   return result_;
 }
 
-void DisjunctiveSearch::Dive(int depth, const Eigen::VectorXd& x, const qp::WorkingSet& working_set,
-                             double qp_objective, int lanes_used) {
+void DisjunctiveSearch::Dive(int depth, const Node& node) {
   const int horizon = instance_.horizon;
   if (depth == horizon) {
-    const double objective = Bound(qp_objective, lanes_used, depth);
-    if (!result_.has_plan || objective < result_.objective) {
+    if (!result_.has_plan || node.bound < result_.objective) {
       result_.has_plan = true;
-      result_.objective = objective;
-      if (std::getenv("BNB_TRACE")) fprintf(stderr, "incumbent %.6f at node %ld\n", objective, (long)result_.nodes);
-      result_.plan.u.assign(x.data(), x.data() + horizon);
+      result_.objective = node.bound;
+      result_.plan.u.assign(node.x.data(), node.x.data() + horizon);
       result_.plan.lane.resize(horizon);
       for (int j = 1; j <= horizon; ++j) result_.plan.lane[j - 1] = options_.options[j][path_[j]].lane;
     }
@@ -140,34 +188,38 @@ void DisjunctiveSearch::Dive(int depth, const Eigen::VectorXd& x, const qp::Work
   for (int o = 0; o < static_cast<int>(options.size()); ++o) {
     if (LimitReached()) {
       // Children not evaluated stay open; the parent's bound covers them.
-      pruned_min_ = std::min(pruned_min_, Bound(qp_objective, lanes_used, depth));
+      pruned_min_ = std::min(pruned_min_, node.bound);
       break;
     }
     const StepOption& option = options[o];
     Child& child = children[count];
     child.option = o;
+    Node& c = child.node;
+    c.bounds = node.bounds;
+    if (!Narrow(j, option, &c.bounds)) continue;  // no plan below: pruned without a QP
     ++result_.nodes;
-    if (Satisfies(j, option, x)) {
-      child.x = x;
-      child.working_set = working_set;
-      child.qp_objective = qp_objective;
+    c.lanes_used = node.lanes_used + option.lane;
+    if (Satisfies(j, option, c.bounds, node.x)) {
+      c.x = node.x;
+      c.working_set = node.working_set;
+      c.qp_objective = node.qp_objective;
     } else {
-      ApplyOption(j, option);
-      const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
-      RestoreStep(j);
+      SetRows(j, &option, c.bounds);
+      const qp::QpResult& r = solver_.Solve(model_.problem(), &node.working_set);
+      SetRows(j, nullptr, node.bounds);
       if (r.status == qp::QpStatus::kInfeasible) continue;
       if (r.status != qp::QpStatus::kOptimal) {
         result_.certified = false;
         result_.message = "a node QP stopped: " + r.message;
         continue;
       }
-      child.x = r.x;
-      child.working_set = r.working_set;
-      child.qp_objective = r.objective;
+      c.x = r.x;
+      c.working_set = r.working_set;
+      c.qp_objective = r.objective;
     }
-    child.bound = Bound(child.qp_objective, lanes_used + option.lane, j);
-    if (child.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, child.bound);
+    c.bound = Bound(c.qp_objective, c.lanes_used, c.bounds.forced_after);
+    if (c.bound >= PruneLevel()) {
+      pruned_min_ = std::min(pruned_min_, c.bound);
       continue;
     }
     ++count;
@@ -176,22 +228,18 @@ void DisjunctiveSearch::Dive(int depth, const Eigen::VectorXd& x, const qp::Work
   std::vector<int>& order = order_[j];
   order.resize(count);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return children[a].bound < children[b].bound; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return children[a].node.bound < children[b].node.bound; });
   for (int k : order) {
-    Child& child = children[k];
-    if (child.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, child.bound);
+    const Child& child = children[k];
+    if (child.node.bound >= PruneLevel() || LimitReached()) {
+      pruned_min_ = std::min(pruned_min_, child.node.bound);  // cut off, or left open by a limit
       continue;
     }
-    if (LimitReached()) {
-      pruned_min_ = std::min(pruned_min_, child.bound);  // open node: its bound stays in the proof
-      continue;
-    }
-    const StepOption& option = options[child.option];
     path_[j] = child.option;
-    ApplyOption(j, option);
-    Dive(j, child.x, child.working_set, child.qp_objective, lanes_used + option.lane);
-    RestoreStep(j);
+    SetRows(j, &options[child.option], child.node.bounds);
+    Dive(j, child.node);
+    SetRows(j, nullptr, node.bounds);
   }
 }
 

@@ -1,11 +1,16 @@
 // Depth-first branch-and-bound over the step options of docs/formulation.md's problem.
 //
 // A node at depth k has chosen one option (lane and gap, see step_options.h) for each of
-// the steps 1..k; steps after k only carry their convex hull row hull_low <= s(j) <= hull_high.
-// Its relaxation is the condensed QP with those rows, and
-//   bound(node) = QP optimum + constant + γ2 (Σ_{j<=k} D(j) + #{j > k : lane forced})
-// is a lower bound on every plan below it: dropping the disjunctions of steps > k only
-// enlarges the set, and each forced step costs γ2 in every plan.
+// the steps 1..k. Steps after k carry position bounds L(j) <= s(j) <= U(j) propagated from
+// the node's own step: every plan below the node has s(j) in some option of step j and
+// advances s(j) - s(j-1) within [advance_min(j), advance_max(j)], so
+//   U(j) = max{ x in ∪ options(j) : x <= U(j-1) + advance_max(j) },
+//   L(j) = min{ x in ∪ options(j) : x >= L(j-1) + advance_min(j) }.
+// (An ego behind a vehicle it cannot pass stays behind it: no convex hull sees that.) A step
+// whose reachable options are all in the oncoming lane is forced, and costs γ2 in every plan.
+// The node's relaxation is the condensed QP with its option rows and these bounds, and
+//   bound(node) = QP optimum + constant + γ2 (Σ_{j<=k} D(j) + #{j > k : forced at the node})
+// is a lower bound on every plan below it.
 // Branching is on the earliest undecided step (its options are few, and earlier steps
 // constrain later positions through s(j)), children in increasing bound order. A child whose
 // option already holds at the parent's optimum inherits it without a QP solve, so the first
@@ -54,20 +59,33 @@ class DisjunctiveSearch {
   SearchResult Run(const Deadline& deadline, const formulation::Plan* incumbent, double incumbent_objective);
 
  private:
-  struct Child {
-    int option = 0;
+  // Position bounds L(j) <= s(j) <= U(j), j = 0..H, and the number of forced steps after depth.
+  struct Bounds {
+    std::vector<double> low, high;
+    int forced_after = 0;
+  };
+  struct Node {
     double bound = 0.0;
     double qp_objective = 0.0;
+    int lanes_used = 0;
     Eigen::VectorXd x;
     qp::WorkingSet working_set;
+    Bounds bounds;
+  };
+  struct Child {
+    int option = 0;
+    Node node;
   };
 
-  void Dive(int depth, const Eigen::VectorXd& x, const qp::WorkingSet& working_set, double qp_objective,
-            int lanes_used);
-  void ApplyOption(int j, const StepOption& option);
-  void RestoreStep(int j);
-  bool Satisfies(int j, const StepOption& option, const Eigen::VectorXd& x) const;
-  double Bound(double qp_objective, int lanes_used, int depth) const;
+  void Dive(int depth, const Node& node);
+  // Narrows bounds to `option` at step j and propagates them to steps j+1..H; false when
+  // some step is left without a reachable option.
+  bool Narrow(int j, const StepOption& option, Bounds* bounds) const;
+  // Rows of a node at depth j: its option rows at step j (when option != nullptr), and
+  // the position bounds of steps j..H.
+  void SetRows(int j, const StepOption* option, const Bounds& bounds);
+  bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
+  double Bound(double qp_objective, int lanes_used, int forced_after) const;
   double PruneLevel() const;
   bool LimitReached();
 
@@ -76,7 +94,6 @@ class DisjunctiveSearch {
   SearchLimits limits_;
   CondensedQp model_;
   qp::ActiveSetSolver solver_;
-  std::vector<int> forced_after_;             // #{j' > j : lane forced}, index j
   std::vector<std::vector<Child>> children_;  // per depth, reused
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
   std::vector<int> path_;                     // chosen option per step (index j)

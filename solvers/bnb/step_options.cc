@@ -44,6 +44,12 @@ StepOptions ComputeStepOptions(const formulation::Instance& instance, const form
   out.hull_low.assign(horizon + 1, kInf);
   out.hull_high.assign(horizon + 1, -kInf);
   out.lane_forced.assign(horizon + 1, false);
+  out.advance_min.assign(horizon + 1, 0.0);
+  out.advance_max.assign(horizon + 1, 0.0);
+  for (int j = 1; j <= horizon; ++j) {
+    out.advance_min[j] = reachable.s_min[j] - reachable.s_min[j - 1];
+    out.advance_max[j] = reachable.s_max[j] - reachable.s_max[j - 1];
+  }
   for (int j = 1; j <= horizon; ++j) {
     const double s_min = reachable.s_min[j] - kPruneSlack, s_max = reachable.s_max[j] + kPruneSlack;
     const double width = f * reachable.v_min[j];  // least f u(j)
@@ -54,6 +60,8 @@ StepOptions ComputeStepOptions(const formulation::Instance& instance, const form
       (veh.lane == formulation::kOwnLane ? own : oncoming).push_back({veh.s[j] - c, veh.s[j] + c});
     }
     auto add = [&](StepOption option, double lo, double hi) {
+      option.range_low = std::max(lo, reachable.s_min[j]);
+      option.range_high = std::min(hi, reachable.s_max[j]);
       out.options[j].push_back(option);
       out.hull_low[j] = std::min(out.hull_low[j], lo);
       out.hull_high[j] = std::max(out.hull_high[j], hi);

@@ -33,6 +33,9 @@ struct StepOption {
   double s_high = 0.0; //   interval the ego passes beside (lane 1); either may be infinite
   double low = 0.0;    // lane 1 only: s(j) - f u(j) >= low  (may be -inf)
   double high = 0.0;   // lane 1 only: s(j) + f u(j) <= high (may be +inf)
+  // Positions s(j) the option allows within the reachable set: [s_low, s_high] for lane 0,
+  // [max(s_low, low + f v_min(j)), min(s_high, high - f v_min(j))] for lane 1.
+  double range_low = 0.0, range_high = 0.0;
 };
 
 struct StepOptions {
@@ -43,6 +46,9 @@ struct StepOptions {
   // True when step j has no own-lane option: D(j) = 1 in every feasible plan.
   std::vector<bool> lane_forced;
   double ego_speed_factor = 0.0;  // f = Ml / v̄
+  // One-step advance bounds s(j) - s(j-1) in [advance_min[j], advance_max[j]]:
+  // Ts (v_min(j-1) + v_min(j)) / 2 and Ts (v_max(j-1) + v_max(j)) / 2 of the reachable set.
+  std::vector<double> advance_min, advance_max;
 };
 
 StepOptions ComputeStepOptions(const formulation::Instance& instance, const formulation::ReachableSet& reachable);

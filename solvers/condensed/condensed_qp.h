@@ -38,6 +38,11 @@ class CondensedQp {
   // shifted by a multiple of u(j), the form of every (C3)/(C4) side); infinite bounds switch it off.
   void SetPositionRow(int r, int j, double ego_speed_coeff, double lower, double upper);
   void ClearRow(int r);
+  // New bounds for a position row set by SetPositionRow (coefficients unchanged).
+  void SetPositionRowBounds(int r, double lower, double upper) {
+    problem_.row_lower(r) = lower - s_const_;
+    problem_.row_upper(r) = upper - s_const_;
+  }
 
  private:
   int horizon_;

@@ -1,7 +1,9 @@
 // The two exact backends check each other: `bnb` (branching on lane-and-gap options with a
 // dominance rule) and `enum` over every lane sequence (branching on single disjunction
 // sides) share only the QP solver, which is itself checked against Ipopt.
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -19,17 +21,23 @@ using test_support::RandomInstanceOptions;
 using test_support::SceneKind;
 using test_support::WeightChoice;
 
-void ExpectAgreement(const formulation::Instance& instance, const std::string& label) {
+// Returns whether the optimum uses the oncoming lane (so that a suite can show it is not
+// made of trivial stay-in-lane instances).
+bool ExpectAgreement(const formulation::Instance& instance, const std::string& label) {
   SCOPED_TRACE(label);
   const auto reference = testing::ReferenceSolve(instance);
   const auto got = solvers::Create("bnb", {{"time_limit_ms", "1e9"}})->Solve(instance);
-  ASSERT_EQ(got.status, reference.status) << got.BriefReport() << " vs " << reference.BriefReport();
-  if (got.status != Status::kOptimal) return;
+  EXPECT_EQ(got.status, reference.status) << got.BriefReport() << " vs " << reference.BriefReport();
+  if (got.status != Status::kOptimal || reference.status != Status::kOptimal) return false;
   const double tol = testing::AgreementTolerance(reference.objective);
   EXPECT_NEAR(got.objective, reference.objective, tol);
-  ASSERT_TRUE(got.bound.has_value());
+  if (!got.bound) {
+    ADD_FAILURE() << "an optimal bnb result without a bound";
+    return false;
+  }
   EXPECT_LE(*got.bound, got.objective + 1e-9);
   EXPECT_GE(*got.bound, got.objective - tol);
+  return std::find(got.plan.lane.begin(), got.plan.lane.end(), 1) != got.plan.lane.end();
 }
 
 // 320 instances with H = 4..10: traffic, hard two-leader and dense-oncoming scenes, infeasible ones.
@@ -37,15 +45,18 @@ TEST(ExactAgreement, BnbEqualsFullEnumerationOnShortHorizons) {
   const SceneKind kinds[] = {SceneKind::kTraffic, SceneKind::kTraffic, SceneKind::kTwoLeaders,
                              SceneKind::kDenseOncoming, SceneKind::kTraffic, SceneKind::kInfeasible,
                              SceneKind::kTraffic, SceneKind::kTwoLeaders};
+  int overtaking = 0;
   for (std::uint64_t seed = 0; seed < 320; ++seed) {
     RandomInstanceOptions options;
     options.horizon = 4 + static_cast<int>(seed % 7);
     options.kind = kinds[seed % 8];
     options.weights = WeightChoice::kDataSet;
-    ExpectAgreement(test_support::RandomInstance(seed, options),
-                    "seed " + std::to_string(seed) + " H " + std::to_string(options.horizon) + " " +
-                        std::string(test_support::ToString(options.kind)));
+    overtaking += ExpectAgreement(test_support::RandomInstance(seed, options),
+                                  "seed " + std::to_string(seed) + " H " + std::to_string(options.horizon) + " " +
+                                      std::string(test_support::ToString(options.kind)));
   }
+  RecordProperty("optima_using_the_oncoming_lane", overtaking);
+  EXPECT_GE(overtaking, 32) << "the random set should exercise overtaking optima";
 }
 
 // weights.smooth = 0: every node relaxation is an LP.
@@ -59,15 +70,24 @@ TEST(ExactAgreement, BnbEqualsFullEnumerationWithoutSmoothing) {
   }
 }
 
-// Paper-sized instances: bnb is never worse than the default (two-switch) enumeration, and
-// its bound certifies its objective.
-TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationAtPaperSize) {
-  int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("data/instances")) {
-    if (entry.path().extension() != ".json") continue;
-    ++count;
-    SCOPED_TRACE(entry.path().string());
-    const auto instance = formulation::ReadInstanceFile(entry.path());
+std::vector<formulation::Instance> ReadDirectory(const std::string& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<formulation::Instance> out;
+  for (const auto& f : files) out.push_back(formulation::ReadInstanceFile(f));
+  return out;
+}
+
+// Paper-sized instances, generated and dumped from the simulation: bnb is never worse than
+// the default (two-switch) enumeration, and its bound certifies its objective.
+void ExpectNeverWorseThanDefaultEnumeration(const std::string& dir) {
+  const auto instances = ReadDirectory(dir);
+  EXPECT_GE(instances.size(), 100u);
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    SCOPED_TRACE(dir + " #" + std::to_string(i));
+    const auto& instance = instances[i];
     const auto got = solvers::Create("bnb", {{"time_limit_ms", "1e9"}})->Solve(instance);
     const auto heuristic = solvers::Create("enum", {{"time_limit_ms", "1e9"}})->Solve(instance);
     ASSERT_TRUE(got.status == Status::kOptimal || got.status == Status::kInfeasible) << got.BriefReport();
@@ -80,7 +100,25 @@ TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationAtPaperSize) {
     if (solvers::HasPlan(heuristic.status))
       EXPECT_LE(got.objective, heuristic.objective + testing::AgreementTolerance(got.objective));
   }
-  EXPECT_GE(count, 100);
+}
+
+TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationOnTheDataSet) {
+  ExpectNeverWorseThanDefaultEnumeration("data/instances");
+}
+
+TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationOnSimulationDumps) {
+  ExpectNeverWorseThanDefaultEnumeration("data/sim-instances/h20");
+}
+
+// Instances dumped from closed-loop runs with a 10-step horizon, all three modes: bnb equals
+// the enumeration of all 2^10 lane sequences.
+TEST(ExactAgreement, BnbEqualsFullEnumerationOnSimulationDumps) {
+  const auto instances = ReadDirectory("data/sim-instances/h10");
+  EXPECT_GE(instances.size(), 200u);
+  int overtaking = 0;
+  for (std::size_t i = 0; i < instances.size(); ++i)
+    overtaking += ExpectAgreement(instances[i], "data/sim-instances/h10 #" + std::to_string(i));
+  EXPECT_GE(overtaking, 50);
 }
 
 // Two slow leaders 50 m apart and a clear oncoming lane: the optimum passes the first,

@@ -1,0 +1,83 @@
+#include "experiments/report/run_metrics.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace overtake::experiments {
+namespace {
+
+using nlohmann::json;
+
+json ReadJson(const std::filesystem::path& path, bool required) {
+  std::ifstream in(path);
+  if (!in) {
+    if (required) throw std::runtime_error(path.string() + ": missing");
+    return json::object();
+  }
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+}
+
+double NumberAt(const json& doc, const char* pointer) {
+  const json::json_pointer p(pointer);
+  if (!doc.contains(p) || !doc.at(p).is_number()) return std::numeric_limits<double>::quiet_NaN();
+  return doc.at(p).get<double>();
+}
+
+}  // namespace
+
+const std::vector<MetricColumn>& MetricColumns() {
+  static const std::vector<MetricColumn> columns = {
+      {"attempts_per_cav", "metrics", "/attempts_per_cav", "overtakes attempted per CAV"},
+      {"success_ratio", "metrics", "/success_ratio", "overtake success ratio (successes / attempts)"},
+      {"successes_per_cav", "metrics", "/successes_per_cav", "successful overtakes per CAV"},
+      {"attempts", "metrics", "/attempts", "overtakes attempted"},
+      {"successes", "metrics", "/successes", "successful overtakes"},
+      {"cavs", "metrics", "/cavs", "CAVs on the road (measured window)"},
+      {"cav_collisions", "metrics", "/cav_collisions", "collisions involving a CAV"},
+      {"collisions_total", "metrics", "/collisions_total", "collisions, all vehicles"},
+      {"min_gap_oncoming_m", "metrics", "/min_gap_oncoming_m", "smallest gap to an oncoming vehicle (m)"},
+      {"time_in_oncoming_s", "metrics", "/time_in_oncoming_s", "CAV time in the oncoming lane (s)"},
+      {"mean_speed_cav", "metrics", "/mean_speed_cav", "mean CAV speed (m/s)"},
+      {"mean_speed_hdv", "metrics", "/mean_speed_hdv", "mean HDV speed (m/s)"},
+      {"throughput_per_hour", "metrics", "/throughput_per_hour/total", "throughput, both directions (veh/h)"},
+      {"fallbacks", "metrics", "/fallbacks", "controller fallbacks"},
+      {"solve_mean_ms", "timing", "/solve/mean", "MPC solve time, mean (ms)"},
+      {"solve_p50_ms", "timing", "/solve/p50", "MPC solve time, median (ms)"},
+      {"solve_p99_ms", "timing", "/solve/p99", "MPC solve time, 99th percentile (ms)"},
+      {"solve_max_ms", "timing", "/solve/max", "MPC solve time, max (ms)"},
+      {"wall_s", "timing", "/wall_s", "wall time of the run (s)"},
+      {"real_time_factor", "timing", "/real_time_factor", "simulated s per wall s"},
+  };
+  return columns;
+}
+
+std::size_t MetricIndex(const std::string& name) {
+  const auto& columns = MetricColumns();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (name == columns[i].name) return i;
+  }
+  throw std::out_of_range("no metric column " + name);
+}
+
+std::vector<double> ReadRunMetrics(const std::filesystem::path& run_folder) {
+  const json metrics = ReadJson(run_folder / "metrics.json", true);
+  json timing = ReadJson(run_folder / "timing.json", false);
+  if (timing.contains("solve_ms") && timing["solve_ms"].is_object() && !timing["solve_ms"].empty()) {
+    timing["solve"] = timing["solve_ms"].begin().value();
+  }
+  std::vector<double> values;
+  for (const MetricColumn& c : MetricColumns()) {
+    values.push_back(NumberAt(std::string(c.file) == "metrics" ? metrics : timing, c.pointer));
+  }
+  return values;
+}
+
+}  // namespace overtake::experiments

@@ -1,0 +1,77 @@
+#include "experiments/report/sweep_report.h"
+
+#include <algorithm>
+#include <exception>
+
+#include "config/config.h"
+#include "experiments/report/report_markdown.h"
+#include "experiments/report/seed_aggregation.h"
+#include "experiments/report/sweep_figures.h"
+#include "experiments/report/sweep_table.h"
+#include "experiments/sweep/sweep_manifest.h"
+#include "experiments/sweep/toml_text.h"
+#include "sim/outputs.h"
+
+namespace overtake::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool InGrid(const SweepManifest& m, const std::string& key) {
+  return std::any_of(m.spec.grid.begin(), m.spec.grid.end(), [&](const GridAxis& a) { return a.key == key; });
+}
+
+// The second title line of the figures: the fixed values that matter for reading them
+// (flow, penetration when not swept; simulated and measured time), from a run's resolved
+// config.toml; and the control period for the solve-time budget line.
+FigureSettings FigureSettingsFromRun(const SweepManifest& m, const fs::path& run_folder) {
+  FigureSettings settings;
+  try {
+    config::Config c = config::Config::FromFile(run_folder / "config.toml");
+    std::string context;
+    if (!InGrid(m, "traffic.flow")) context += "flow " + NumberText(c.Number("traffic.flow", 6)) + " veh/min, ";
+    if (!InGrid(m, "traffic.penetration")) {
+      context += "penetration " + NumberText(c.Number("traffic.penetration", 0.25)) + ", ";
+    }
+    const double duration = c.Number("sim.duration", 3600), warmup = c.Number("sim.warmup", 300);
+    context += NumberText(duration) + " s per run (" + NumberText(std::max(0.0, duration - warmup)) + " s measured)";
+    settings.context = context;
+    settings.control_period_ms = 1000.0 * c.Number("control.period", 0.5);
+  } catch (const std::exception&) {
+    // No readable config: figures without the context line.
+  }
+  return settings;
+}
+
+}  // namespace
+
+int WriteSweepSummary(const fs::path& sweep_dir) {
+  const SweepManifest manifest = ReadSweepManifest(sweep_dir / "sweep.json");
+  const SweepTable table = ReadSweepTable(sweep_dir, manifest);
+  WriteSummaryCsv(sweep_dir / "summary.csv", table);
+  return static_cast<int>(table.rows.size());
+}
+
+SweepReportSummary WriteSweepReport(const fs::path& sweep_dir) {
+  const SweepManifest manifest = ReadSweepManifest(sweep_dir / "sweep.json");
+  const SweepTable table = ReadSweepTable(sweep_dir, manifest);
+  WriteSummaryCsv(sweep_dir / "summary.csv", table);
+  const SeedAggregate aggregate = AggregateOverSeeds(table);
+  const fs::path report_dir = sweep_dir / "report";
+  fs::create_directories(report_dir);
+  WriteAggregateCsv(report_dir / "aggregate.csv", aggregate);
+
+  SweepReportSummary summary;
+  summary.points = static_cast<int>(manifest.points.size());
+  summary.rows = static_cast<int>(table.rows.size());
+  summary.problems = table.missing;
+  const FigureSettings settings =
+      table.rows.empty() ? FigureSettings{} : FigureSettingsFromRun(manifest, sweep_dir / "runs" / table.rows[0].point.id);
+  const std::vector<Figure> figures = DrawSweepFigures(report_dir, aggregate, settings, &summary.problems);
+  for (const Figure& f : figures) summary.figures.push_back((report_dir / f.file).string());
+  summary.report_md = report_dir / "report.md";
+  sim::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems));
+  return summary;
+}
+
+}  // namespace overtake::experiments
