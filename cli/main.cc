@@ -11,6 +11,10 @@ int main(int argc, char** argv) {
 #ifdef OVERTAKE_WITH_SIM
   overtake::cli::AddSimulateCommand(app);
 #endif
+#ifdef OVERTAKE_WITH_EXPERIMENTS
+  overtake::cli::AddSweepCommand(app);
+  overtake::cli::AddReportCommand(app);
+#endif
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -43,7 +43,7 @@ std::vector<SweepPoint> ExpandGrid(const std::vector<GridAxis>& grid) {
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const std::string& value = grid[k].values[digit[k]];
       point.values.push_back({grid[k].key, value});
-      point.id += (k ? "," : "") + labels[k] + "=" + IdValue(value);
+      point.id += (k ? "_" : "") + labels[k] + "=" + IdValue(value);
     }
     points.push_back(std::move(point));
     std::size_t k = grid.size();

@@ -1,5 +1,6 @@
 // The points of a sweep: the Cartesian product of the grid axes, each with a stable id
-// built from its values (the run folder name), e.g. "flow=4,mode=single,seed=1".
+// built from its values (the run folder name), e.g. "flow=4_mode=single_seed=1" (no commas:
+// SUMO tools read a comma in a path as a list separator).
 #pragma once
 
 #include <string>

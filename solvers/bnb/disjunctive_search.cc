@@ -199,6 +199,12 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
     if (!Narrow(j, option, &c.bounds)) continue;  // no plan below: pruned without a QP
     ++result_.nodes;
     c.lanes_used = node.lanes_used + option.lane;
+    // The child's QP optimum is at least the parent's: its lane terms alone may prune it.
+    c.bound = Bound(node.qp_objective, c.lanes_used, c.bounds.forced_after);
+    if (c.bound >= PruneLevel()) {
+      pruned_min_ = std::min(pruned_min_, c.bound);
+      continue;
+    }
     if (Satisfies(j, option, c.bounds, node.x)) {
       c.x = node.x;
       c.working_set = node.working_set;

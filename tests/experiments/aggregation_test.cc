@@ -1,0 +1,74 @@
+// Per-run metrics from metrics.json / timing.json, and grouping over seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "experiments/report/run_metrics.h"
+#include "experiments/report/seed_aggregation.h"
+
+namespace overtake::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path WriteRun(const std::string& name, const std::string& metrics, const std::string& timing) {
+  const fs::path dir = fs::temp_directory_path() / ("overtake_agg_" + std::to_string(::getpid())) / name;
+  fs::create_directories(dir);
+  std::ofstream(dir / "metrics.json") << metrics;
+  if (!timing.empty()) std::ofstream(dir / "timing.json") << timing;
+  return dir;
+}
+
+TEST(RunMetrics, ReadsNestedValuesAndTheBackendsSolveTimes) {
+  const fs::path dir = WriteRun("a",
+                                R"({"attempts_per_cav": 1.5, "success_ratio": null, "throughput_per_hour": {"total": 720},
+                                    "cav_collisions": 0})",
+                                R"({"wall_s": 3, "solve_ms": {"bnb": {"mean": 1.2, "p50": 0.1, "p99": 40, "max": 90}}})");
+  const std::vector<double> m = ReadRunMetrics(dir);
+  ASSERT_EQ(m.size(), MetricColumns().size());
+  EXPECT_DOUBLE_EQ(m[MetricIndex("attempts_per_cav")], 1.5);
+  EXPECT_TRUE(std::isnan(m[MetricIndex("success_ratio")]));      // null
+  EXPECT_TRUE(std::isnan(m[MetricIndex("mean_speed_cav")]));     // absent
+  EXPECT_DOUBLE_EQ(m[MetricIndex("throughput_per_hour")], 720);
+  EXPECT_DOUBLE_EQ(m[MetricIndex("solve_p99_ms")], 40);
+  EXPECT_DOUBLE_EQ(m[MetricIndex("wall_s")], 3);
+}
+
+TEST(RunMetrics, MissingMetricsIsAnError) {
+  EXPECT_THROW(ReadRunMetrics(fs::temp_directory_path() / "overtake_agg_no_such_run"), std::runtime_error);
+}
+
+SweepRow Row(const std::string& flow, const std::string& seed, double ratio) {
+  std::vector<double> metrics(MetricColumns().size(), std::nan(""));
+  metrics[MetricIndex("success_ratio")] = ratio;
+  return {{"flow=" + flow + "_seed=" + seed, {{"traffic.flow", flow}, {"sim.seed", seed}}}, metrics};
+}
+
+TEST(SeedAggregation, GroupsEveryAxisButTheSeed) {
+  SweepTable table;
+  table.grid = {{"traffic.flow", {"2", "4"}}, {"sim.seed", {"1", "2"}}};
+  table.rows = {Row("2", "1", 0.5), Row("2", "2", 0.7), Row("4", "1", 0.9)};  // flow=4 seed=2 missing
+  const SeedAggregate a = AggregateOverSeeds(table);
+  ASSERT_EQ(a.labels, (std::vector<std::string>{"flow"}));
+  ASSERT_EQ(a.groups.size(), 2u);
+  EXPECT_EQ(a.groups[0].values[0].value, "2");
+  EXPECT_EQ(a.groups[0].runs, 2);
+  EXPECT_DOUBLE_EQ(a.groups[0].metrics[MetricIndex("success_ratio")].mean, 0.6);
+  EXPECT_EQ(a.groups[1].runs, 1);
+  EXPECT_DOUBLE_EQ(a.groups[1].metrics[MetricIndex("success_ratio")].hi, 0.9);
+}
+
+TEST(SeedAggregation, WithoutASeedAxisEachRowIsAGroup) {
+  SweepTable table;
+  table.grid = {{"traffic.flow", {"2", "4"}}};
+  table.rows = {Row("2", "1", 0.5), Row("4", "1", 0.9)};
+  table.rows[0].point.values.pop_back();
+  table.rows[1].point.values.pop_back();
+  EXPECT_EQ(AggregateOverSeeds(table).groups.size(), 2u);
+}
+
+}  // namespace
+}  // namespace overtake::experiments
