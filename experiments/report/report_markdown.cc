@@ -34,11 +34,12 @@ std::string Format(const char* format, double x) {
   return buf;
 }
 
-// "mean" for one value, "mean [lo, hi]" (the 95% interval) for several.
+// "mean" for one value, "mean [lo, hi]" (ShownBand) for several.
 std::string Cell(const SeedStatistics& s, const char* format) {
   if (s.n == 0) return "–";
   std::string cell = Format(format, s.mean);
-  if (s.n > 1) cell += " [" + Format(format, s.lo) + ", " + Format(format, s.hi) + "]";
+  const Band band = ShownBand(s);
+  if (s.n > 1) cell += " [" + Format(format, band.lo) + ", " + Format(format, band.hi) + "]";
   return cell;
 }
 
@@ -58,8 +59,9 @@ std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggrega
   for (const Assignment& a : manifest.spec.fixed) md << "- set `" << a.key << " = " << a.value << "`\n";
   md << "- points: " << manifest.points.size() << "; per-point values in `../summary.csv`, over seeds in "
      << "`aggregate.csv`\n\n"
-     << "Cells are the mean over seeds, with the 95% t-interval x̄ ± t(0.975, n-1) s/√n in brackets "
-     << "when a point has several seeds. Collisions and fallbacks are per run.\n\n|";
+     << "Cells are the mean over seeds; with several seeds, brackets give the 95% t-interval "
+     << "x̄ ± t(0.975, n-1) s/√n when n >= " << kMinSeedsForInterval << ", else the min-max range "
+     << "(aggregate.csv has both). Collisions and fallbacks are per run.\n\n|";
   for (const std::string& label : aggregate.labels) md << " " << label << " |";
   md << " runs |";
   for (const TableColumn& c : kTable) md << " " << c.header << " |";

@@ -44,4 +44,10 @@ SeedStatistics Summarize(const std::vector<double>& values) {
   return s;
 }
 
+Band ShownBand(const SeedStatistics& s) {
+  return s.n >= kMinSeedsForInterval ? Band{s.lo, s.hi} : Band{s.min, s.max};
+}
+
+const char* BandName(int n) { return n >= kMinSeedsForInterval ? "95% t-interval over seeds" : "min-max over seeds"; }
+
 }  // namespace overtake::experiments

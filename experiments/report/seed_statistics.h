@@ -23,4 +23,15 @@ double StudentT975(int df);
 // standard deviation s = √(Σ (x_i - x̄)² / (n - 1)), min and max. All NaN when n = 0.
 SeedStatistics Summarize(const std::vector<double>& values);
 
+// The band the figures and report.md show around the mean: the 95% t-interval [lo, hi]
+// when n >= kMinSeedsForInterval, else the range [min, max] (with two seeds t(0.975, 1) =
+// 12.7 makes the interval about nine ranges wide, which says nothing).
+inline constexpr int kMinSeedsForInterval = 3;
+struct Band {
+  double lo, hi;
+};
+Band ShownBand(const SeedStatistics& s);
+// "95% t-interval over seeds" or "min-max over seeds", for n values.
+const char* BandName(int n);
+
 }  // namespace overtake::experiments

@@ -89,24 +89,42 @@ int MaxRuns(const SeedAggregate& aggregate) {
   return runs;
 }
 
-std::string SeedNote(const SeedAggregate& aggregate) {
+std::string SeedNote(const SeedAggregate& aggregate, bool bars) {
   const int runs = MaxRuns(aggregate);
-  return runs > 1 ? "mean of " + std::to_string(runs) + " seeds, bars: 95% t-interval over seeds"
-                  : "one seed per point";
+  if (runs <= 1) return "one seed per point";
+  return "mean of " + std::to_string(runs) + " seeds" + (bars ? std::string(", bars: ") + BandName(runs) : "");
 }
 
-std::string SecondLine(const FigureSettings& settings, const SeedAggregate& aggregate) {
-  return (settings.context.empty() ? "" : settings.context + "; ") + SeedNote(aggregate);
+std::string SecondLine(const FigureSettings& settings, const SeedAggregate& aggregate, bool bars) {
+  return (settings.context.empty() ? "" : settings.context + "; ") + SeedNote(aggregate, bars);
 }
 
-// Blocks of "x mean lo hi", one per series (gnuplot `index`).
+// Series i of n is drawn shifted by (i - (n-1)/2) * 1% of the x span, so that the bars of
+// series at the same x do not hide each other.
+double Dodge(std::size_t i, std::size_t n, const std::vector<Series>& series) {
+  double lo = 0, hi = 0;
+  bool first = true;
+  for (const Series& s : series) {
+    for (const auto& p : s.points) {
+      lo = first ? p.first : std::min(lo, p.first);
+      hi = first ? p.first : std::max(hi, p.first);
+      first = false;
+    }
+  }
+  return (static_cast<double>(i) - (static_cast<double>(n) - 1) / 2) * 0.01 * (hi - lo);
+}
+
+// Blocks of "x mean band_lo band_hi" (x dodged), one per series (gnuplot `index`).
 std::string LineData(const std::vector<Series>& series, std::size_t metric) {
   std::ostringstream d;
-  for (const Series& s : series) {
-    d << "# " << s.title << "\n";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    d << "# " << s.title << ": x (shifted by " << Num(Dodge(i, series.size(), series)) << ") mean band_lo band_hi\n";
     for (const auto& [x, g] : s.points) {
       const SeedStatistics& st = g->metrics[metric];
-      d << Num(x) << " " << Num(st.mean) << " " << Num(st.lo) << " " << Num(st.hi) << "\n";
+      const Band band = ShownBand(st);
+      d << Num(x + Dodge(i, series.size(), series)) << " " << Num(st.mean) << " " << Num(band.lo) << " "
+        << Num(band.hi) << "\n";
     }
     d << "\n\n";
   }
@@ -136,7 +154,7 @@ void DrawLineFigures(const fs::path& dir, const SeedAggregate& aggregate, const 
       const std::string name = std::string(metric.column) + "_over_" + axis.name;
       const std::string title = std::string(metric.title) + " over " + axis.title;
       std::ostringstream gp;
-      gp << "set title " << GnuplotString(title + "\n" + SecondLine(settings, aggregate)) << "\n"
+      gp << "set title " << GnuplotString(title + "\n" + SecondLine(settings, aggregate, true)) << "\n"
          << "set xlabel " << GnuplotString(axis.label) << "\n"
          << "set ylabel " << GnuplotString(MetricColumns()[MetricIndex(metric.column)].label) << "\n"
          << "set offsets graph 0.03, graph 0.03, 0, 0\n"
@@ -149,7 +167,7 @@ void DrawLineFigures(const fs::path& dir, const SeedAggregate& aggregate, const 
       gp << "\n";
       const std::string script = "cd " + GnuplotString(dir.string()) + "\n" + gp.str();
       if (Draw(dir, name, LineData(series, MetricIndex(metric.column)), script, problems)) {
-        figures.push_back({name + ".png", title + " (" + SeedNote(aggregate) + ")"});
+        figures.push_back({name + ".png", title + " (" + SeedNote(aggregate, true) + ")"});
       }
     }
   }
@@ -194,15 +212,20 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
     data << "\n\n";
   }
   const std::string name = "solve_time";
+  const double budget = settings.control_period_ms;
   std::ostringstream gp;
   gp << "cd " << GnuplotString(dir.string()) << "\n"
-     << "set title " << GnuplotString("MPC solve time per point (p50 solid, p99 dashed)\n" + SecondLine(settings, aggregate))
+     << "set title " << GnuplotString("MPC solve time per point (p50 solid, p99 dashed)\n" + SecondLine(settings, aggregate, false))
      << "\n"
      << "set xlabel " << GnuplotString(axis != nullptr ? axis->label : "grid point") << "\n"
      << "set ylabel \"solve time per MPC step (ms, log scale)\"\n"
      << "set logscale y\nset format y \"%g\"\n"
      << "set yrange [" << Num(lowest / 3) << ":" << Num(settings.control_period_ms * 3) << "]\n"
      << "set offsets graph 0.03, graph 0.03, 0, 0\n"
+     << "set arrow from graph 0, first " << Num(budget) << " to graph 1, first " << Num(budget)
+     << " nohead lw 2 dt 3 lc rgb \"black\"\n"
+     << "set label " << GnuplotString("control period Ts = " + Num(budget) + " ms (the solve budget)")
+     << " at graph 0.02, first " << Num(budget * 1.3) << "\n"
      << xtics.str() << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string t = series[i].title.empty() ? "" : series[i].title + " ";
@@ -211,8 +234,7 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
        << GnuplotString(name + ".dat") << " index " << i << " using 1:3 with linespoints lw 2 dt 2 pt 9 lc " << (i + 1)
        << " title " << GnuplotString(t + "p99");
   }
-  gp << ", \\\n     " << Num(settings.control_period_ms) << " with lines lw 2 dt 3 lc rgb \"black\" title "
-     << GnuplotString("control period Ts = " + Num(settings.control_period_ms) + " ms") << "\n";
+  gp << "\n";
   if (Draw(dir, name, data.str(), gp.str(), problems)) {
     figures.push_back({name + ".png", "Solve time p50 / p99 per point against the " +
                                           Num(settings.control_period_ms) + " ms control period"});

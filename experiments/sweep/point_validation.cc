@@ -15,6 +15,8 @@ void ValidatePoints(const SweepSpec& spec, const std::vector<SweepPoint>& points
     if (!ids.insert(point.id).second) {
       throw SweepError(spec.source.string() + ": two grid points share the id " + point.id);
     }
+  }
+  for (const SweepPoint& point : points) {
     try {
       config::Config config = config::Config::FromFile(spec.base);
       for (const std::string& s : PointOverrides(spec, point)) config.Set(s);

@@ -1,0 +1,124 @@
+// A tiny sweep end to end (2 points x 20 s simulated, each an `overtake simulate` process),
+// then a resumed sweep, a failing point, and the report.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempRoot() {
+  static const fs::path root = [] {
+    fs::path p = fs::temp_directory_path() / ("overtake_sweep_it_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return root;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path WriteSweep(const std::string& name, const std::string& grid) {
+  const fs::path file = TempRoot() / (name + ".toml");
+  std::ofstream(file) << "base = \"" << OVERTAKE_SOURCE_DIR << "/experiments/configs/demo.toml\"\n[grid]\n"
+                      << grid << "[set]\n\"sim.duration\" = 20\n\"sim.warmup\" = 0\n";
+  return file;
+}
+
+int Overtake(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(OVERTAKE_BINARY) + " " + args + " > '" + (TempRoot() / (log + ".out")).string() +
+                          "' 2> '" + (TempRoot() / (log + ".err")).string() + "'";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(SweepEndToEnd, RunsResumesAndReports) {
+  const fs::path sweep = WriteSweep("two", "\"cav.mode\" = [\"single\", \"global\"]\n");
+  const fs::path out = TempRoot() / "two";
+  ASSERT_EQ(Overtake("sweep --config '" + sweep.string() + "' --out '" + out.string() + "' --jobs 2", "run1"), 0)
+      << ReadFile(TempRoot() / "run1.err");
+  EXPECT_TRUE(fs::exists(out / "runs" / "mode=single" / "metrics.json"));
+  EXPECT_TRUE(fs::exists(out / "runs" / "mode=global" / "metrics.json"));
+  nlohmann::json manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
+  ASSERT_EQ(manifest["points"].size(), 2u);
+  EXPECT_EQ(manifest["points"][0]["status"], "ran");
+  EXPECT_EQ(manifest["points"][0]["values"]["cav.mode"], "single");
+
+  std::istringstream summary(ReadFile(out / "summary.csv"));
+  std::string header, row1, row2, extra;
+  std::getline(summary, header);
+  std::getline(summary, row1);
+  std::getline(summary, row2);
+  EXPECT_FALSE(std::getline(summary, extra));
+  EXPECT_EQ(header.rfind("mode,attempts_per_cav,success_ratio", 0), 0u) << header;
+  EXPECT_NE(header.find("solve_p99_ms"), std::string::npos);
+  EXPECT_EQ(row1.rfind("single,", 0), 0u);
+  EXPECT_EQ(row2.rfind("global,", 0), 0u);
+
+  // Resumed: nothing reruns, the results are byte for byte the same.
+  const std::string metrics = ReadFile(out / "runs" / "mode=single" / "metrics.json");
+  ASSERT_EQ(Overtake("sweep --config '" + sweep.string() + "' --out '" + out.string() + "'", "run2"), 0);
+  manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
+  EXPECT_EQ(manifest["points"][0]["status"], "skipped");
+  EXPECT_EQ(manifest["points"][1]["status"], "skipped");
+  EXPECT_EQ(ReadFile(out / "runs" / "mode=single" / "metrics.json"), metrics);
+
+  ASSERT_EQ(Overtake("report '" + out.string() + "'", "report"), 0) << ReadFile(TempRoot() / "report.err");
+  EXPECT_TRUE(fs::exists(out / "report" / "report.md"));
+  EXPECT_TRUE(fs::exists(out / "report" / "aggregate.csv"));
+  EXPECT_TRUE(fs::exists(out / "report" / "solve_time.png"));
+  EXPECT_NE(ReadFile(out / "report" / "report.md").find("| single | 1 |"), std::string::npos);
+
+  ASSERT_EQ(Overtake("report '" + (out / "runs" / "mode=single").string() + "'", "run_report"), 0)
+      << ReadFile(TempRoot() / "run_report.err");
+  EXPECT_NE(ReadFile(TempRoot() / "run_report.out").find("success ratio"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "runs" / "mode=single" / "space_time.png"));
+}
+
+TEST(SweepEndToEnd, AFailingPointIsListedAndRerunWhenResumed) {
+  const fs::path sweep = WriteSweep("fail", "\"cav.mode\" = [\"single\", \"global\"]\n");
+  const fs::path out = TempRoot() / "fail";
+  // A file where the run wants its network/ folder: that run fails, the other does not.
+  fs::create_directories(out / "runs" / "mode=global");
+  std::ofstream(out / "runs" / "mode=global" / "network") << "in the way\n";
+  const std::string args = "sweep --config '" + sweep.string() + "' --out '" + out.string() + "' --jobs 2";
+  EXPECT_EQ(Overtake(args, "fail"), 1);
+  const std::string err = ReadFile(TempRoot() / "fail.err");
+  EXPECT_NE(err.find("mode=global: failed"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(out / "runs" / "mode=single" / "metrics.json"));
+  nlohmann::json manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
+  EXPECT_EQ(manifest["points"][0]["status"], "ran");
+  EXPECT_EQ(manifest["points"][1]["status"], "failed");
+
+  fs::remove(out / "runs" / "mode=global" / "network");
+  EXPECT_EQ(Overtake(args, "fail2"), 0) << ReadFile(TempRoot() / "fail2.err");
+  manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
+  EXPECT_EQ(manifest["points"][0]["status"], "skipped");
+  EXPECT_EQ(manifest["points"][1]["status"], "ran");
+}
+
+TEST(SweepEndToEnd, AnUnknownKeyStopsTheSweepBeforeAnyRun) {
+  const fs::path sweep = WriteSweep("unknown", "\"traffic.flw\" = [2, 4]\n");
+  const fs::path out = TempRoot() / "unknown";
+  EXPECT_EQ(Overtake("sweep --config '" + sweep.string() + "' --out '" + out.string() + "'", "unknown"), 2);
+  EXPECT_NE(ReadFile(TempRoot() / "unknown.err").find("traffic.flw: unknown key"), std::string::npos)
+      << ReadFile(TempRoot() / "unknown.err");
+  EXPECT_FALSE(fs::exists(out / "runs"));
+}
+
+}  // namespace
