@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # make run: the demo. (1) every backend on the public instance set, a latency table;
 # (2) the short mixed-traffic demo in SUMO in the three information modes, a metrics table
-# and figures (space-time trajectories, overtaking by mode). Everything lands in out/demo/.
+# and figures (space-time trajectories, overtaking by mode); (3) the quick flow sweep and its
+# report: the paper's success-ratio and attempts-per-CAV figures over flow rate, and solve
+# times against the control budget. Everything lands in out/demo/.
 set -euo pipefail
 build_dir=${1:-build}
 overtake="$build_dir/bin/overtake"
@@ -25,4 +27,15 @@ if "$overtake" simulate --help >/dev/null 2>&1; then
   python3 scripts/summarize_runs.py "$out"/sim-single "$out"/sim-cooperative "$out"/sim-global \
     --figure "$out/overtakes_by_mode.png"
   echo "figures: $out/sim-*/space_time.png, $out/overtakes_by_mode.png"
+fi
+
+if "$overtake" sweep --help >/dev/null 2>&1; then
+  echo
+  echo "== the quick flow sweep (experiments/sweeps/quick.toml: 3 flows x 3 modes x 2 seeds) =="
+  "$overtake" sweep --config experiments/sweeps/quick.toml --out "$out/sweep-quick" > "$out/sweep-quick.log" 2>&1
+  "$overtake" report "$out/sweep-quick" > "$out/report-quick.log" 2>&1
+  # The report's table, narrowed to the paper's metrics (report.md has every column).
+  awk -F'|' '/^\| flow/ || /^\| [0-9]/ {printf "%-6s %-12s %-20s %-20s %-16s %-10s\n", $2, $3, $5, $6, $8, $18}' \
+    "$out/sweep-quick/report/report.md"
+  echo "figures: $out/sweep-quick/report/*.png"
 fi
