@@ -95,7 +95,8 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
   j["collisions_total"] = collisions.all().size();
   j["collisions_by_involved"] = involved;
   j["collisions_by_source"] = {{"sumo", by_sumo}, {"geometric", by_geo}};
-  j["mean_speed_cav"] = cav_samples_ > 0 ? cav_speed_sum_ / cav_samples_ : 0.0;
+  // null, not 0, when no CAV was on the road in the measured window (0 would read as "stopped").
+  j["mean_speed_cav"] = cav_samples_ > 0 ? nlohmann::json(cav_speed_sum_ / cav_samples_) : nlohmann::json(nullptr);
   j["mean_speed_hdv"] = hdv_samples_ > 0 ? hdv_speed_sum_ / hdv_samples_ : 0.0;
   const double hours = measured / 3600.0;
   j["throughput_per_hour"] = {{"ab", hours > 0 ? arrived_[0] / hours : 0.0},

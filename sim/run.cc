@@ -131,7 +131,6 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
         if (controlled.insert(cav.id).second) world.TakeControl(cav.id);
         const int lane = frame.Lane(cav);
         if (d.target_lane != lane) {
-          if (getenv("SIMFIX_TRACE")) std::cerr << "TRACE t=" << t << " LC " << cav.id << " x=" << cav.x << " s=" << frame.S(cav.x) << " v=" << cav.speed << " opp=" << cav.opposite << " -> " << d.target_lane << "\n";
           intents[cav.id] = !cav.opposite;
           if (d.target_lane == formulation::kOncomingLane) {
             // SUMO drops the change unless duration * vmax fits in the road left.
@@ -140,6 +139,11 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
           } else {
             world.ChangeToOwn(cav.id);
           }
+        } else if (lane == formulation::kOncomingLane) {
+          // Staying in the oncoming lane: an explicit request to stay until the next decision,
+          // so that SUMO does not run its own opposite-overtaking evaluation on the CAV (in
+          // SUMO 1.15 it can produce NaN and abort; docs/decisions/sim.md, "Holding the oncoming lane").
+          world.HoldOpposite(cav.id, ctl.period + settings.run.step);
         }
         ramps[cav.id] = Ramp{cav.speed, d.target_speed, 0, period_steps};
       }
@@ -147,7 +151,6 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
     for (auto& [id, ramp] : ramps) world.SetSpeed(id, ramp.Next());
     for (const Insertion& in : demand.Step()) world.Insert(in);
 
-    if (getenv("SIMFIX_TRACE") && t > 150) { std::cerr << "TRACE step t=" << t << "\n"; for (auto& v : scene) std::cerr << "  " << v.id << " x=" << v.x << " v=" << v.speed << " opp=" << v.opposite << "\n"; }
     world.Step();
     const double now = (k + 1) * settings.run.step;
     previous = std::move(scene);

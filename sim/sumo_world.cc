@@ -117,6 +117,10 @@ void SumoWorld::ChangeToOpposite(const std::string& id, double duration) {
 
 void SumoWorld::ChangeToOwn(const std::string& id) { libsumo::Vehicle::changeLaneRelative(id, -1, 0.0); }
 
+void SumoWorld::HoldOpposite(const std::string& id, double duration) {
+  libsumo::Vehicle::changeLaneRelative(id, 1, duration);
+}
+
 bool SumoWorld::IsCav(const std::string& id) const {
   auto it = info_.find(id);
   return it != info_.end() && it->second.cav;

@@ -48,6 +48,12 @@ class SumoWorld {
   // left); back: changeLaneRelative(-1, 0) (a duration > 0 makes it flip, SUMO_NOTES.md).
   void ChangeToOpposite(const std::string& id, double duration);
   void ChangeToOwn(const std::string& id);
+  // A CAV in the oncoming lane that stays there: changeLaneRelative(+1, duration) again. With
+  // this TraCI request active, SUMO returns from MSLaneChanger::changeOpposite at once ("stay on
+  // the opposite side") instead of evaluating LC2013's opposite overtaking for it, whose
+  // arithmetic gives NaN in some states (maximumSafeStopSpeedEuler assertion, SIGABRT).
+  // Lane-change mode 0 discards that evaluation's result anyway.
+  void HoldOpposite(const std::string& id, double duration);
 
   bool IsCav(const std::string& id) const;
 

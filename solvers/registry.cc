@@ -33,20 +33,20 @@ bool SameName(std::string_view a, std::string_view b) {
          });
 }
 
-}  // namespace
-
-std::vector<BackendInfo> ListBackends() {
-  std::vector<BackendInfo> out;
-  for (const RegistryEntry& e : Entries()) out.push_back(e.info);
-  return out;
-}
-
 const RegistryEntry& Find(std::string_view name) {
   for (const RegistryEntry& e : Entries())
     if (SameName(e.info.name, name)) return e;
   std::string known;
   for (const RegistryEntry& e : Entries()) known += (known.empty() ? "" : ", ") + e.info.name;
   throw SettingsError("solver.backend: unknown backend \"" + std::string(name) + "\" (known: " + known + ")");
+}
+
+}  // namespace
+
+std::vector<BackendInfo> ListBackends() {
+  std::vector<BackendInfo> out;
+  for (const RegistryEntry& e : Entries()) out.push_back(e.info);
+  return out;
 }
 
 std::unique_ptr<Backend> Create(std::string_view name, const SettingValues& values) {

@@ -5,8 +5,13 @@
 //   1 cold:      cold, Hessian cached (P is the same in every node)
 //   2 warm:      Hessian cached, warm start from the parent's working set (the parent: the last
 //                vehicle row switched off)
-// Counters: iterations (working-set changes), proximal (outer iterations, LP only), active rows.
+// Counters: iterations (working-set changes), proximal (outer iterations, LP only), active rows,
+// and p50_us / p99_us: percentiles of the individual solve times (steady clock around each).
 // Medians: run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "solvers/qp/active_set_solver.h"
@@ -37,13 +42,20 @@ void BM_MpcQp(benchmark::State& state) {
   for (int r = horizon; r < child.num_rows(); ++r) active_rows += check.working_set.rows[r] != 0;
   const WorkingSet* warm = mode == 2 ? &parent_set : nullptr;
   double iterations = 0.0, proximal = 0.0;
+  std::vector<double> solve_us;
+  solve_us.reserve(1 << 16);
   for (auto _ : state) {
     if (mode == 0) solver.InvalidateHessian();
+    const auto start = std::chrono::steady_clock::now();
     const QpResult& result = solver.Solve(child, warm);
     benchmark::DoNotOptimize(result.x.data());
+    solve_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
     iterations += result.iterations;
     proximal += result.proximal_iterations;
   }
+  std::sort(solve_us.begin(), solve_us.end());
+  state.counters["p50_us"] = solve_us[solve_us.size() / 2];
+  state.counters["p99_us"] = solve_us[std::min(solve_us.size() - 1, solve_us.size() * 99 / 100)];
   state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
   state.counters["proximal"] = benchmark::Counter(proximal, benchmark::Counter::kAvgIterations);
   state.counters["active_rows"] = active_rows;

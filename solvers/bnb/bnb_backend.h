@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/backend.h"
+#include "solvers/configured_backend.h"
 #include "solvers/settings.h"
 
 namespace overtake::solvers::bnb {
@@ -21,22 +21,16 @@ struct BnbSettings {
   bool IsValid(std::string* why) const;
 };
 
-class BnbBackend final : public Backend {
+class BnbBackend final : public ConfiguredBackend<BnbSettings> {
  public:
-  using Settings = BnbSettings;
-  explicit BnbBackend(const Settings& settings) : settings_(settings) {}
+  using ConfiguredBackend::ConfiguredBackend;
 
   std::string_view name() const override { return "bnb"; }
   bool IsExact(const formulation::Instance&) const override { return true; }
 
- protected:
-  double TimeLimitMs() const override { return settings_.time_limit_ms; }
-
  private:
   Solution SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
                           const Deadline& deadline) override;
-
-  Settings settings_;
 };
 
 }  // namespace overtake::solvers::bnb

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/backend.h"
+#include "solvers/configured_backend.h"
 #include "solvers/settings.h"
 
 namespace overtake::solvers::enumeration {
@@ -21,24 +21,18 @@ struct EnumSettings {
   bool IsValid(std::string* why) const;
 };
 
-class EnumBackend final : public Backend {
+class EnumBackend final : public ConfiguredBackend<EnumSettings> {
  public:
-  using Settings = EnumSettings;
-  explicit EnumBackend(const Settings& settings) : settings_(settings) {}
+  using ConfiguredBackend::ConfiguredBackend;
 
   std::string_view name() const override { return "enum"; }
   bool IsExact(const formulation::Instance& instance) const override {
     return settings_.max_switches >= instance.horizon;
   }
 
- protected:
-  double TimeLimitMs() const override { return settings_.time_limit_ms; }
-
  private:
   Solution SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
                           const Deadline& deadline) override;
-
-  Settings settings_;
 };
 
 }  // namespace overtake::solvers::enumeration

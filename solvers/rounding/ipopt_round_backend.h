@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/backend.h"
+#include "solvers/configured_backend.h"
 #include "solvers/rounding/relaxation_rounding.h"
 #include "solvers/settings.h"
 
@@ -27,21 +27,16 @@ struct IpoptRoundSettings {
   bool IsValid(std::string* why) const;
 };
 
-class IpoptRoundBackend final : public solvers::Backend {
+class IpoptRoundBackend final : public solvers::ConfiguredBackend<IpoptRoundSettings> {
  public:
-  using Settings = IpoptRoundSettings;
-  explicit IpoptRoundBackend(const Settings& settings);
+  using ConfiguredBackend::ConfiguredBackend;
 
   std::string_view name() const override { return "ipopt-round"; }
   bool IsExact(const formulation::Instance&) const override { return false; }
 
- protected:
-  double TimeLimitMs() const override { return settings_.time_limit_ms; }
-
  private:
   solvers::Solution SolveValidated(const formulation::Instance& instance, const solvers::SolveOptions& options,
                                    const solvers::Deadline& deadline) override;
-  Settings settings_;
 };
 
 }  // namespace overtake::rounding

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/backend.h"
+#include "solvers/configured_backend.h"
 #include "solvers/rounding/nlopt_relaxation.h"
 #include "solvers/rounding/relaxation_rounding.h"
 #include "solvers/settings.h"
@@ -29,21 +29,16 @@ struct NloptRoundSettings {
   bool IsValid(std::string* why) const;
 };
 
-class NloptRoundBackend final : public solvers::Backend {
+class NloptRoundBackend final : public solvers::ConfiguredBackend<NloptRoundSettings> {
  public:
-  using Settings = NloptRoundSettings;
-  explicit NloptRoundBackend(const Settings& settings);
+  using ConfiguredBackend::ConfiguredBackend;
 
   std::string_view name() const override { return "nlopt-round"; }
   bool IsExact(const formulation::Instance&) const override { return false; }
 
- protected:
-  double TimeLimitMs() const override { return settings_.time_limit_ms; }
-
  private:
   solvers::Solution SolveValidated(const formulation::Instance& instance, const solvers::SolveOptions& options,
                                    const solvers::Deadline& deadline) override;
-  Settings settings_;
 };
 
 }  // namespace overtake::rounding

@@ -233,6 +233,15 @@ TEST(Metrics, StatsAndWarmup) {
   EXPECT_EQ(j["hdvs"], 1);
 }
 
+TEST(Metrics, MeanCavSpeedIsNullWithoutMeasuredCavs) {
+  Metrics m(10, 100, 0.1);
+  m.OnStep(5, {Veh("c", kForward, 1, 20, false, true)});  // warm-up only
+  m.OnStep(15, {Veh("h", kForward, 1, 8)});
+  const nlohmann::json j = m.MetricsJson({}, CollisionLog());
+  EXPECT_TRUE(j["mean_speed_cav"].is_null()) << j["mean_speed_cav"];
+  EXPECT_DOUBLE_EQ(j["mean_speed_hdv"].get<double>(), 8);
+}
+
 TEST(Demand, RateAndPenetration) {
   TrafficSettings t;
   t.flow = 30;  // 0.5 veh/s per direction

@@ -114,6 +114,22 @@ TEST_P(MixedTraffic, TwoMinutesWithoutCavCollisions) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, MixedTraffic, ::testing::Values("single", "cooperative", "global"));
 
+// Regression: paper.toml at flow 12/min, single mode, seed 2 aborted inside SUMO at t = 163.4 s
+// (SIGABRT, MSCFModel::maximumSafeStopSpeedEuler: h <= g + NUMERICAL_EPS): SUMO's own
+// opposite-overtaking evaluation of a CAV staying in the oncoming lane gave a NaN distance.
+// CAVs that stay there now hold the lane with a TraCI request (docs/decisions/sim.md).
+TEST(SumoClosedLoop, HighFlowDoesNotAbortInSumo) {
+  const nlohmann::json m = Simulate("high_flow", {"sim.duration=200", "sim.warmup=0", "traffic.flow=12",
+                                                  "cav.mode=\"single\"", "sim.seed=2",
+                                                  "sim.trajectory_interval=0"},
+                                    "experiments/configs/paper.toml");
+  ASSERT_FALSE(m.empty());
+  EXPECT_DOUBLE_EQ(m["sim_duration_s"].get<double>(), 200.0);
+  EXPECT_GT(m["cavs"].get<int>(), 10);
+  EXPECT_GT(m["time_in_oncoming_s"].get<double>(), 0.0);
+  EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
+}
+
 TEST(SumoClosedLoop, SameConfigAndSeedGiveIdenticalMetrics) {
   const std::vector<std::string> sets = {"sim.duration=90", "sim.seed=11"};
   Simulate("det_a", sets);
