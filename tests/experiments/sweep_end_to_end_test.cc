@@ -12,26 +12,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/temp_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempRoot() {
-  static const fs::path root = [] {
-    fs::path p = fs::temp_directory_path() / ("overtake_sweep_it_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return root;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path TempRoot() { return overtake::test_support::ScratchFolder("overtake_sweep_it"); }
+std::string ReadFile(const fs::path& p) { return overtake::test_support::ReadTextFile(p); }
 
 fs::path WriteSweep(const std::string& name, const std::string& grid) {
   const fs::path file = TempRoot() / (name + ".toml");
