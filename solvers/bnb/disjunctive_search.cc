@@ -36,6 +36,56 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
     model_.ClearRow(r + 2);
   }
   path_.assign(horizon + 1, -1);
+  base_q_ = model_.problem().q;
+  lane_weight_.assign(horizon + 1, 0.0);
+  lane_top_.assign(horizon + 1, 0.0);
+}
+
+// For an undecided step i with position bounds L(i) <= s(i) <= U(i), let a_i be the highest
+// own-lane position in [L(i), U(i)] (a step without one is forced and counted in Bound). Every plan pays γ2 [s(i) > a_i] at step i (above a_i no own-lane
+// option is left), and for any λ in [0, γ2 / (U(i) - a_i)]
+//   γ2 [s(i) > a_i] >= λ (s(i) - a_i)   on s(i) <= U(i),
+// so min over the node's set of  QP(u) + Σ_i λ_i (s_i(u) - a_i)  is a lower bound too: a
+// linear change of q, no new variable. λ_i is set where the child's optimum sits above a_i
+// (there it gets the oncoming lane for free) and 0 elsewhere.
+double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const Node& child, const Node& parent) {
+  const int horizon = instance_.horizon;
+  const double lane_cost = instance_.weights.lane;
+  double optimistic = child.bound;  // the λ-QP's value at child.x: an upper limit of what it can prove
+  bool any = false;
+  for (int i = j + 1; i <= horizon; ++i) {
+    lane_weight_[i] = 0.0;
+    const double bottom = child.bounds.low[i], top = child.bounds.high[i];
+    double a = -kInf;
+    for (const StepOption& o : options_.options[i])
+      if (o.lane == formulation::kOwnLane && o.range_low <= top && o.range_high >= bottom)
+        a = std::max(a, std::min(o.range_high, top));
+    // No own-lane option in [L(i), U(i)]: the step is forced and already costs γ2 in Bound.
+    if (!std::isfinite(a) || !std::isfinite(top) || top - a < 1e-6) continue;
+    const double s = model_.Position(i, child.x);
+    if (s <= a) continue;
+    lane_weight_[i] = lane_cost / (top - a);
+    lane_top_[i] = a;
+    optimistic += lane_weight_[i] * (s - a);
+    any = true;
+  }
+  if (!any || optimistic < PruneLevel()) return -kInf;
+
+  // q + Σ_i λ_i α_i with α_i the position row of step i (Ts before step i, Ts/2 at it).
+  Eigen::VectorXd& q = model_.mutable_problem().q;
+  double suffix = 0.0, constant = 0.0;
+  for (int m = horizon; m >= 1; --m) {
+    q(m - 1) = base_q_(m - 1) + instance_.dt * (suffix + lane_weight_[m] / 2.0);
+    suffix += lane_weight_[m];
+    constant += lane_weight_[m] * (model_.PositionConstant() - lane_top_[m]);
+  }
+  SetRows(j, &option, child.bounds);
+  const qp::QpResult& r = solver_.Solve(model_.problem(), &child.working_set);
+  SetRows(j, nullptr, parent.bounds);
+  q = base_q_;  // a second QP at the same node: it does not count as a node
+  if (r.status == qp::QpStatus::kInfeasible) return kInf;
+  if (r.status != qp::QpStatus::kOptimal) return -kInf;  // no bound from it; the usual one stands
+  return Bound(r.objective + constant, child.lanes_used, child.bounds.forced_after);
 }
 
 bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const {
@@ -224,6 +274,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
       c.qp_objective = r.objective;
     }
     c.bound = Bound(c.qp_objective, c.lanes_used, c.bounds.forced_after);
+    if (c.bound < PruneLevel()) c.bound = std::max(c.bound, LaneTermBound(j, option, c, node));
     if (c.bound >= PruneLevel()) {
       pruned_min_ = std::min(pruned_min_, c.bound);
       continue;

@@ -86,6 +86,9 @@ class DisjunctiveSearch {
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
   double Bound(double qp_objective, int lanes_used, int forced_after) const;
+  // A second lower bound for a child at depth j that is not yet cut off (lane_terms.h idea):
+  // the QP with the Lagrangian lane terms of its undecided steps; -inf when it cannot cut.
+  double LaneTermBound(int j, const StepOption& option, const Node& child, const Node& parent);
   double PruneLevel() const;
   bool LimitReached();
 
@@ -96,6 +99,8 @@ class DisjunctiveSearch {
   qp::ActiveSetSolver solver_;
   std::vector<std::vector<Child>> children_;  // per depth, reused
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
+  Eigen::VectorXd base_q_;                    // the condensed QP's q without lane terms
+  std::vector<double> lane_weight_, lane_top_;  // per step: λ_j and a_j of LaneTermBound
   std::vector<int> path_;                     // chosen option per step (index j)
   const Deadline* deadline_ = nullptr;
   SearchResult result_;

@@ -121,6 +121,16 @@ TEST(ExactAgreement, BnbEqualsFullEnumerationOnSimulationDumps) {
   EXPECT_GE(overtaking, 50);
 }
 
+// The same with H = 12 (4096 lane sequences each), at 4 and 10 veh/min.
+TEST(ExactAgreement, BnbEqualsFullEnumerationOnLongerSimulationDumps) {
+  const auto instances = ReadDirectory("data/sim-instances/h12");
+  EXPECT_GE(instances.size(), 300u);
+  int overtaking = 0;
+  for (std::size_t i = 0; i < instances.size(); ++i)
+    overtaking += ExpectAgreement(instances[i], "data/sim-instances/h12 #" + std::to_string(i));
+  EXPECT_GE(overtaking, 100);
+}
+
 // Two slow leaders 50 m apart and a clear oncoming lane: the optimum passes the first,
 // returns between them, and goes out again for the second (00000111111100011111 here),
 // which needs three lane switches. The default enumeration (two) must say it is not exact.
