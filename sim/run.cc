@@ -86,6 +86,10 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   std::map<std::string, Ramp> ramps;
   std::set<std::string> controlled;
   long solve_count = 0;
+  // CAVs that commanded a change into the oncoming lane last period; a CAV still in its own
+  // lane at its next decision had the change refused by SUMO (counted, not corrected).
+  std::set<std::string> pending_out;
+  long lane_changes_refused = 0;
 
   auto write_events = [&](const std::vector<Attempt>& closed) {
     for (const Attempt& a : closed)
@@ -130,12 +134,14 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
         ++solve_count;
         if (controlled.insert(cav.id).second) world.TakeControl(cav.id);
         const int lane = frame.Lane(cav);
+        if (pending_out.erase(cav.id) && lane == formulation::kOwnLane) ++lane_changes_refused;
         if (d.target_lane != lane) {
           intents[cav.id] = !cav.opposite;
           if (d.target_lane == formulation::kOncomingLane) {
             // SUMO drops the change unless duration * vmax fits in the road left.
             const double left = std::max(0.0, L - frame.S(cav.x));
             world.ChangeToOpposite(cav.id, std::clamp(0.5 * left / ctl.limits.v_max, 0.1, ctl.period));
+            pending_out.insert(cav.id);
           } else {
             world.ChangeToOwn(cav.id);
           }
@@ -214,6 +220,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   m["mode"] = settings.cav.mode;
   m["backend"] = backend_name;
   m["seed"] = settings.run.seed;
+  m["lane_changes_refused"] = lane_changes_refused;
   nlohmann::json col = nlohmann::json::array();
   for (const Collision& c : collisions.all())
     col.push_back({{"time_s", c.time}, {"a", c.a}, {"b", c.b}, {"involved", c.Involved()}, {"source", c.source},

@@ -106,6 +106,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.fallback_decel = c.Number("control.fallback_decel", k.fallback_decel);
   k.fallback_return_gap = c.Number("control.fallback_return_gap", k.fallback_return_gap);
   k.road_end_wall = c.Boolean("control.road_end_wall", k.road_end_wall);
+  k.cautious_leaders = c.Boolean("control.cautious_leaders", k.cautious_leaders);
+  k.halted_leader_block = c.Boolean("control.halted_leader_block", k.halted_leader_block);
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
 
   std::string why;

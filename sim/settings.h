@@ -67,6 +67,8 @@ struct ControlSettings {
   double fallback_margin_scale = 0.5;  // fallback stage 1: re-solve with margins times this (0: skip)
   double fallback_decel = 4.0;       // fallback braking rate, m/s² (> 0)
   double fallback_return_gap = 2.0;  // fallback returns to the own lane with this gap free, m
+  bool cautious_leaders = true;      // own-lane leaders are not predicted to accelerate
+  bool halted_leader_block = true;   // no oncoming lane behind a halted own-lane leader (SUMO refuses the change)
   bool road_end_wall = true;         // the oncoming lane ends at the road end (a virtual obstacle)
   bool warm_start = true;            // previous plan shifted one step as warm start
 };

@@ -63,6 +63,7 @@ class FakeBackend : public solvers::Backend {
 
 TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
   SimulationSettings settings;
+  settings.control.cautious_leaders = false;  // the paper's prediction for every vehicle
   const VehicleState ego = Veh("cav", kBackward, 1500, 15, false, true);  // s = 500
   const Frame frame{kBackward, kL};
   std::vector<Track> known = {TrackOf(Veh("lead", kBackward, 1460, 10), 0, {9, 9.5, 10}),
@@ -87,6 +88,83 @@ TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
   EXPECT_EQ(in.vehicles[2].id, kRoadEndId);
   EXPECT_EQ(in.vehicles[2].lane, 1);
   EXPECT_DOUBLE_EQ(in.vehicles[2].s[0] - in.vehicles[2].length, kL);
+}
+
+// Regression (paper.toml, flow 12/min, single, seed 2, t = 600.6 s): cav.ab.27 at 20 m/s
+// planned to swerve into the oncoming lane at the last moment past hdv.ab.73, standing at
+// the back of a queue; SUMO refuses a change to the opposite lane behind a leader halting
+// >= 1 s, and the CAV hit it. The oncoming lane is now blocked in such an instance.
+TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
+  SimulationSettings settings;
+  const Frame frame{kForward, kL};
+  const VehicleState ego = Veh("cav", kForward, 1496.5, 20, false, true);
+  const std::vector<Track> known = {TrackOf(Veh("stopped", kForward, 1551.7, 0.005), 0, {0.4, 0.1, 0.01, 0.005}),
+                                    TrackOf(Veh("behind", kForward, 1419.7, 10.4), 0)};
+  auto sel = SelectVehicles(frame, frame.S(ego.x), known);
+  formulation::Instance in = BuildInstance(ego, frame, sel, settings);
+  formulation::ValidateInstance(in);
+  EXPECT_TRUE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
+  ASSERT_EQ(in.vehicles.size(), 4u);  // stopped, behind, block, road end
+  const formulation::Vehicle& block = in.vehicles[2];
+  EXPECT_EQ(block.id, kHaltedLeaderId);
+  EXPECT_EQ(block.lane, formulation::kOncomingLane);
+  EXPECT_DOUBLE_EQ(block.s[0] - block.length, 1496.5 - 50);  // from behind the ego
+  EXPECT_DOUBLE_EQ(block.s[20], 1551.7 + 1000);               // to far past the leader
+  EXPECT_DOUBLE_EQ(block.v[20], 0.0);
+
+  // A moving leader: no block (overtaking stays possible).
+  const std::vector<Track> moving = {TrackOf(Veh("slow", kForward, 1551.7, 6), 0, {6, 6, 6, 6})};
+  sel = SelectVehicles(frame, frame.S(ego.x), moving);
+  in = BuildInstance(ego, frame, sel, settings);
+  EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
+  for (const auto& v : in.vehicles) EXPECT_NE(v.id, kHaltedLeaderId);
+
+  // A leader braking to a stop within the horizon is blocked too (SUMO would refuse later).
+  const std::vector<Track> braking = {TrackOf(Veh("brakes", kForward, 1551.7, 3), 0, {9, 7, 5, 3})};
+  sel = SelectVehicles(frame, frame.S(ego.x), braking);
+  in = BuildInstance(ego, frame, sel, settings);
+  EXPECT_TRUE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
+
+  // Already in the oncoming lane: nothing to refuse, no block.
+  const VehicleState out = Veh("cav", kForward, 1496.5, 20, true, true);
+  sel = SelectVehicles(frame, frame.S(out.x), known);
+  in = BuildInstance(out, frame, sel, settings);
+  EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
+
+  // A standing oncoming vehicle in the ego's lane is not SUMO's leader: no block.
+  const std::vector<Track> oncoming = {TrackOf(Veh("onc", kBackward, 1600, 0, true), 0)};
+  sel = SelectVehicles(frame, frame.S(ego.x), oncoming);
+  in = BuildInstance(ego, frame, sel, settings);
+  EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
+
+  settings.control.halted_leader_block = false;
+  sel = SelectVehicles(frame, frame.S(ego.x), known);
+  in = BuildInstance(ego, frame, sel, settings);
+  for (const auto& v : in.vehicles) EXPECT_NE(v.id, kHaltedLeaderId);
+}
+
+// Regression (same run, t = 406.5 s): a CAV predicted the CAV ahead, which was starting up
+// in stop-and-go traffic, to keep accelerating, closed in at 20 m/s, and hit it when it
+// braked. Own-lane leaders are not predicted to accelerate; other vehicles keep the slope.
+TEST(InstanceBuilder, OwnLaneLeadersAreNotPredictedToAccelerate) {
+  SimulationSettings settings;
+  const Frame frame{kForward, kL};
+  const VehicleState ego = Veh("cav", kForward, 400, 15, false, true);
+  const std::vector<Track> known = {TrackOf(Veh("lead", kForward, 430, 10), 0, {7, 8, 9, 10}),
+                                    TrackOf(Veh("follow", kForward, 370, 10), 0, {7, 8, 9, 10}),
+                                    TrackOf(Veh("onc", kBackward, 700, 10), 0, {7, 8, 9, 10})};
+  const auto sel = SelectVehicles(frame, frame.S(ego.x), known);
+  const formulation::Instance in = BuildInstance(ego, frame, sel, settings);
+  ASSERT_EQ(in.vehicles[0].id, "lead");
+  for (double v : in.vehicles[0].v) EXPECT_DOUBLE_EQ(v, 10.0);
+  ASSERT_EQ(in.vehicles[1].id, "follow");
+  EXPECT_DOUBLE_EQ(in.vehicles[1].v[4], 14.0);
+  ASSERT_EQ(in.vehicles[2].id, "onc");
+  EXPECT_DOUBLE_EQ(in.vehicles[2].v[4], 14.0);
+  // A braking leader keeps its deceleration.
+  const std::vector<Track> braking = {TrackOf(Veh("lead", kForward, 430, 10), 0, {13, 12, 11, 10})};
+  const auto sel2 = SelectVehicles(frame, frame.S(ego.x), braking);
+  EXPECT_DOUBLE_EQ(BuildInstance(ego, frame, sel2, settings).vehicles[0].v[4], 6.0);
 }
 
 TEST(Controller, WarmStartAfterAPlanAndFallbackWithoutOne) {

@@ -130,6 +130,21 @@ TEST(SumoClosedLoop, HighFlowDoesNotAbortInSumo) {
   EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
 }
 
+// Regression: the same run had CAV rear-end collisions into standing queues (cav.ab.20 into
+// hdv.ab.44 at t = 465.4 s, after nine refused lane changes; cav.ab.10 into cav.ab.9 at
+// 321.6 s): SUMO refuses a change to the opposite lane behind a leader halting >= 1 s, and
+// the MPC had planned exactly that swerve. The instance now blocks the oncoming lane then.
+TEST(SumoClosedLoop, HighFlowNoRearEndIntoStandingQueue) {
+  const nlohmann::json m = Simulate("high_flow_queue", {"sim.duration=470", "sim.warmup=0", "traffic.flow=12",
+                                                        "cav.mode=\"single\"", "sim.seed=2",
+                                                        "sim.trajectory_interval=0"},
+                                    "experiments/configs/paper.toml");
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
+  EXPECT_EQ(m["lane_changes_refused"], 0);
+  EXPECT_GT(m["successes"].get<int>(), 10);
+}
+
 TEST(SumoClosedLoop, SameConfigAndSeedGiveIdenticalMetrics) {
   const std::vector<std::string> sets = {"sim.duration=90", "sim.seed=11"};
   Simulate("det_a", sets);
