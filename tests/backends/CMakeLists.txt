@@ -4,6 +4,14 @@ overtake_add_test(backend_contract_test
   LIBS overtake::solvers overtake::test_support
   LABELS unit)
 
+# The same contract on 300 random instances per backend (every fourth with weights.smooth = 0).
+overtake_add_test(backend_contract_crosscheck
+  SOURCES backend_contract_test.cc
+  LIBS overtake::solvers overtake::test_support
+  LABELS crosscheck
+  TIMEOUT 900)
+target_compile_definitions(backend_contract_crosscheck PRIVATE OVERTAKE_CONTRACT_INSTANCES=300)
+
 # bnb against full enumeration on hundreds of instances, and at paper size.
 overtake_add_test(exact_agreement_test
   SOURCES exact_agreement_test.cc

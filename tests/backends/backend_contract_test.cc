@@ -1,6 +1,8 @@
 // The contract every registered backend keeps, one parameterized suite over the registry:
 // no plan that fails (C1)-(C4), no objective below the exact optimum, no bound above it,
 // honest statuses on infeasible and malformed instances, and determinism.
+// Built twice: with 60 random instances per backend (label unit) and with
+// OVERTAKE_CONTRACT_INSTANCES = 300 (label crosscheck).
 #include <gtest/gtest.h>
 
 #include "formulation/feasibility.h"
@@ -8,8 +10,14 @@
 #include "tests/support/random_instance.h"
 #include "tests/support/scenes.h"
 
+#ifndef OVERTAKE_CONTRACT_INSTANCES
+#define OVERTAKE_CONTRACT_INSTANCES 60
+#endif
+
 namespace overtake {
 namespace {
+
+constexpr std::uint64_t kRandomInstances = OVERTAKE_CONTRACT_INSTANCES;
 
 using solvers::Status;
 using test_support::RandomInstanceOptions;
@@ -55,9 +63,9 @@ void ExpectConsistentWithReference(const formulation::Instance& instance, const 
 
 TEST_P(BackendContract, AgreesWithTheReferenceOnRandomShortHorizons) {
   auto backend = Make();
-  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+  for (std::uint64_t seed = 0; seed < kRandomInstances; ++seed) {
     RandomInstanceOptions options;
-    options.horizon = 4 + static_cast<int>(seed % 5);  // 4..8
+    options.horizon = 4 + static_cast<int>(seed % 7);  // 4..10
     options.weights = seed % 4 == 0 ? WeightChoice::kZeroSmooth : WeightChoice::kDataSet;
     const auto instance = test_support::RandomInstance(1000 + seed, options);
     SCOPED_TRACE("seed " + std::to_string(1000 + seed) + ", H " + std::to_string(options.horizon));
