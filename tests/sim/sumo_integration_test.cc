@@ -11,25 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/temp_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempRoot() {
-  static const fs::path root = [] {
-    fs::path p = fs::temp_directory_path() / ("overtake_sim_it_" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return root;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path TempRoot() { return overtake::test_support::ScratchFolder("overtake_sim_it"); }
+std::string ReadFile(const fs::path& p) { return overtake::test_support::ReadTextFile(p); }
 
 // Runs `overtake simulate` with the demo config as base plus `sets`; returns metrics.json.
 nlohmann::json Simulate(const std::string& name, const std::vector<std::string>& sets,
@@ -130,9 +119,8 @@ TEST(SumoClosedLoop, HighFlowDoesNotAbortInSumo) {
   EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
 }
 
-// Regression: the same run had CAV rear-end collisions into standing queues (cav.ab.20 into
-// hdv.ab.44 at t = 465.4 s, after nine refused lane changes; cav.ab.10 into cav.ab.9 at
-// 321.6 s): SUMO refuses a change to the opposite lane behind a leader halting >= 1 s, and
+// Regression: this run had 7 CAV rear-end collisions into standing queues and 107 refused
+// lane changes (control.halted_leader_block and control.cautious_leaders off): SUMO refuses a change to the opposite lane behind a leader halting >= 1 s, and
 // the MPC had planned exactly that swerve. The instance now blocks the oncoming lane then.
 TEST(SumoClosedLoop, HighFlowNoRearEndIntoStandingQueue) {
   const nlohmann::json m = Simulate("high_flow_queue", {"sim.duration=470", "sim.warmup=0", "traffic.flow=12",
