@@ -1,5 +1,8 @@
 // overtake solve [--backend NAME] [--config FILE] [--set key=value ...] INSTANCE...
 // One overtake-solution/1 JSON object per line on stdout, in input order.
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -24,6 +27,32 @@ struct SolveArgs {
   double time_limit_ms = 0.0;
 };
 
+// The JSON Lines go to the original stdout; while backends run, file descriptor 1 points
+// at stderr, so that a solver library printing to stdout (Ipopt with print_level > 0)
+// cannot corrupt them.
+class SolutionStream {
+ public:
+  SolutionStream() : out_(fdopen(dup(STDOUT_FILENO), "w")) {
+    std::fflush(stdout);
+    dup2(STDERR_FILENO, STDOUT_FILENO);
+  }
+  ~SolutionStream() {
+    if (out_ != nullptr) std::fclose(out_);
+  }
+  SolutionStream(const SolutionStream&) = delete;
+  SolutionStream& operator=(const SolutionStream&) = delete;
+
+  void WriteLine(const std::string& line) {
+    FILE* out = out_ != nullptr ? out_ : stderr;
+    std::fputs(line.c_str(), out);
+    std::fputc('\n', out);
+    std::fflush(out);
+  }
+
+ private:
+  FILE* out_;
+};
+
 int RunSolve(const SolveArgs& args) {
   std::unique_ptr<solvers::Backend> backend;
   try {
@@ -38,6 +67,7 @@ int RunSolve(const SolveArgs& args) {
   solvers::SolveOptions options;
   if (args.time_limit_ms > 0) options.time_limit_ms = args.time_limit_ms;
   int failures = 0;
+  SolutionStream output;
   for (const std::string& path : args.instances) {
     solvers::Solution solution;
     try {
@@ -49,7 +79,7 @@ int RunSolve(const SolveArgs& args) {
       std::cerr << "overtake solve: " << e.what() << "\n";
     }
     if (solution.status == solvers::Status::kError) ++failures;
-    std::cout << solvers::SolutionToJson(solution, path).dump() << "\n" << std::flush;
+    output.WriteLine(solvers::SolutionToJson(solution, path).dump());
   }
   return failures == 0 ? 0 : 1;
 }

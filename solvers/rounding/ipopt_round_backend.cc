@@ -10,7 +10,7 @@ std::vector<solvers::SettingField> IpoptRoundSettings::Fields() {
   fields.insert(fields.end(), {
       {"tolerance", "Ipopt tol: desired scaled KKT error of the relaxation", &tolerance},
       {"max_iterations", "Ipopt max_iter: interior-point iterations of the relaxation", &max_iterations},
-      {"print_level", "Ipopt print_level: 0 silent .. 12 verbose (stdout)", &print_level},
+      {"print_level", "Ipopt print_level: 0 silent .. 12 verbose (process stdout)", &print_level},
   });
   return fields;
 }

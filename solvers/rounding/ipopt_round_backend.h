@@ -21,7 +21,7 @@ struct IpoptRoundSettings {
   bool consistent_sides = true;  // one disjunction side per run of steps in a vehicle's lane (else per step)
   double tolerance = 1e-8;         // Ipopt `tol`: desired scaled KKT error of the relaxation
   int max_iterations = 3000;       // Ipopt `max_iter`: interior-point iterations of the relaxation
-  int print_level = 0;             // Ipopt `print_level`: 0 silent .. 12 verbose (stdout)
+  int print_level = 0;             // Ipopt `print_level`: 0 silent .. 12 verbose (process stdout)
 
   std::vector<solvers::SettingField> Fields();
   bool IsValid(std::string* why) const;
