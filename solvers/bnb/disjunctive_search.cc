@@ -10,8 +10,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A parent optimum that meets a child's rows within this (m) is the child's optimum too.
 constexpr double kInheritTolerance = 1e-9;
-// Rows per step after the H rate rows: R0 = s(j) in the hull, or in the option's own-lane gap or
-// interval; R1 = s(j) - f u(j) >= low and R2 = s(j) + f u(j) <= high for an oncoming gap.
+// Rows per step after the H rate rows: R0 = s(j) within the node's position bounds (and the
+// chosen option's own-lane gap or interval); R1 = s(j) - f u(j) >= low and
+// R2 = s(j) + f u(j) <= high for an oncoming gap.
 constexpr int kRowsPerStep = 3;
 // Widening (m) of propagated position bounds, so that rounding never cuts a feasible plan.
 constexpr double kPropagationSlack = 1e-7;
@@ -42,8 +43,9 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
 }
 
 // For an undecided step i with position bounds L(i) <= s(i) <= U(i), let a_i be the highest
-// own-lane position in [L(i), U(i)] (a step without one is forced and counted in Bound). Every plan pays γ2 [s(i) > a_i] at step i (above a_i no own-lane
-// option is left), and for any λ in [0, γ2 / (U(i) - a_i)]
+// own-lane position in [L(i), U(i)] (a step without one is forced and counted in Bound).
+// Every plan pays γ2 [s(i) > a_i] at step i (above a_i no own-lane option is left), and for
+// any λ in [0, γ2 / (U(i) - a_i)]
 //   γ2 [s(i) > a_i] >= λ (s(i) - a_i)   on s(i) <= U(i),
 // so min over the node's set of  QP(u) + Σ_i λ_i (s_i(u) - a_i)  is a lower bound too: a
 // linear change of q, no new variable. λ_i is set where the child's optimum sits above a_i

@@ -86,7 +86,7 @@ class DisjunctiveSearch {
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
   double Bound(double qp_objective, int lanes_used, int forced_after) const;
-  // A second lower bound for a child at depth j that is not yet cut off (lane_terms.h idea):
+  // A second lower bound for a child at depth j that is not yet cut off (see its comment in the .cc):
   // the QP with the Lagrangian lane terms of its undecided steps; -inf when it cannot cut.
   double LaneTermBound(int j, const StepOption& option, const Node& child, const Node& parent);
   double PruneLevel() const;

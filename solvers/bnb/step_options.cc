@@ -41,9 +41,6 @@ StepOptions ComputeStepOptions(const formulation::Instance& instance, const form
   out.ego_speed_factor = instance.EgoSpeedFactor();
   const double f = out.ego_speed_factor;
   out.options.resize(horizon + 1);
-  out.hull_low.assign(horizon + 1, kInf);
-  out.hull_high.assign(horizon + 1, -kInf);
-  out.lane_forced.assign(horizon + 1, false);
   out.advance_min.assign(horizon + 1, 0.0);
   out.advance_max.assign(horizon + 1, 0.0);
   for (int j = 1; j <= horizon; ++j) {
@@ -63,24 +60,21 @@ StepOptions ComputeStepOptions(const formulation::Instance& instance, const form
       option.range_low = std::max(lo, reachable.s_min[j]);
       option.range_high = std::min(hi, reachable.s_max[j]);
       out.options[j].push_back(option);
-      out.hull_low[j] = std::min(out.hull_low[j], lo);
-      out.hull_high[j] = std::max(out.hull_high[j], hi);
     };
     const std::vector<Interval> own_gaps = Gaps(own);
+    const std::vector<Interval> oncoming_gaps = Gaps(oncoming);
     for (const Interval& gap : own_gaps)
       if (gap.low <= s_max && gap.high >= s_min) add({formulation::kOwnLane, gap.low, gap.high, -kInf, kInf}, gap.low, gap.high);
     // The merged own-lane intervals lie between consecutive gaps.
     for (std::size_t g = 0; g + 1 < own_gaps.size(); ++g) {
       const Interval beside{own_gaps[g].high, own_gaps[g + 1].low};
-      for (const Interval& gap : Gaps(oncoming)) {
+      for (const Interval& gap : oncoming_gaps) {
         // s in [low + f u, high - f u] ∩ beside with u >= u_min must meet [s_min, s_max].
         const double lo = std::max(gap.low + width, beside.low), hi = std::min(gap.high - width, beside.high);
         if (lo > hi + kPruneSlack || lo > s_max || hi < s_min) continue;
         add({formulation::kOncomingLane, beside.low, beside.high, gap.low, gap.high}, lo, hi);
       }
     }
-    out.lane_forced[j] = std::none_of(out.options[j].begin(), out.options[j].end(),
-                                      [](const StepOption& o) { return o.lane == formulation::kOwnLane; });
   }
   return out;
 }

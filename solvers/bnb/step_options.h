@@ -41,10 +41,6 @@ struct StepOption {
 struct StepOptions {
   // options[j] for j = 1..H (options[0] is empty). An empty list proves infeasibility.
   std::vector<std::vector<StepOption>> options;
-  // Convex hull of step j's options in s(j): every feasible plan has hull_low <= s(j) <= hull_high.
-  std::vector<double> hull_low, hull_high;
-  // True when step j has no own-lane option: D(j) = 1 in every feasible plan.
-  std::vector<bool> lane_forced;
   double ego_speed_factor = 0.0;  // f = Ml / v̄
   // One-step advance bounds s(j) - s(j-1) in [advance_min[j], advance_max[j]]:
   // Ts (v_min(j-1) + v_min(j)) / 2 and Ts (v_max(j-1) + v_max(j)) / 2 of the reachable set.
