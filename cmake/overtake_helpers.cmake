@@ -44,3 +44,14 @@ function(overtake_add_subdirectories)
     endif()
   endforeach()
 endfunction()
+
+# overtake_add_cli_test(NAME SOURCES... [LIBS ...] [LABELS ...] [TIMEOUT s]): a test that runs the
+# `overtake` binary (its path in OVERTAKE_BINARY, the source tree in OVERTAKE_SOURCE_DIR).
+function(overtake_add_cli_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  overtake_add_test(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} nlohmann_json::nlohmann_json
+                    LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT})
+  target_compile_definitions(${name} PRIVATE
+    OVERTAKE_BINARY="$<TARGET_FILE:overtake>" OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} overtake)
+endfunction()

@@ -5,9 +5,5 @@ if(TARGET overtake_experiments)
     SOURCES sweep_spec_test.cc grid_test.cc point_validation_test.cc seed_statistics_test.cc aggregation_test.cc
     LIBS overtake::experiments
     LABELS unit TIMEOUT 60)
-  overtake_add_test(experiments_sweep_sumo_test SOURCES sweep_end_to_end_test.cc
-    LIBS nlohmann_json::nlohmann_json LABELS sumo TIMEOUT 600)
-  target_compile_definitions(experiments_sweep_sumo_test PRIVATE
-    OVERTAKE_BINARY="$<TARGET_FILE:overtake>" OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(experiments_sweep_sumo_test overtake)
+  overtake_add_cli_test(experiments_sweep_sumo_test SOURCES sweep_end_to_end_test.cc LABELS sumo TIMEOUT 600)
 endif()
