@@ -196,6 +196,12 @@ void Config::RequireAllKnown() const {
     if (!known_.count(key)) throw ConfigError(value.source + ": " + key + ": unknown key");
 }
 
+std::optional<std::string> Config::Resolved(const std::string& key) const {
+  const auto it = resolved_.find(key);
+  if (it == resolved_.end()) return std::nullopt;
+  return it->second;
+}
+
 std::string Config::ResolvedToml() const {
   // Group dotted keys under their table: "a.b.c" -> [a.b] c = ...
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> tables;

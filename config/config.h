@@ -43,6 +43,9 @@ class Config {
   // Records a value that a reader resolved itself (e.g. a backend's default settings).
   void Record(const std::string& key, const std::string& toml_value);
 
+  // The TOML text of a resolved key (read or recorded), if any.
+  std::optional<std::string> Resolved(const std::string& key) const;
+
   // Throws ConfigError naming the first key that no reader took.
   void RequireAllKnown() const;
   // The resolved configuration (every value read, defaults included) as TOML text.

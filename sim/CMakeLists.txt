@@ -1,16 +1,15 @@
-# The simulation layer. overtake_sim_core: everything testable without SUMO (sensing,
-# tracks, V2V, prediction, selection, instance building, controller, events, metrics,
-# outputs). overtake_sim: the libsumo side (network, vehicle types, world, run loop).
+# The simulation layer, the SUMO side of the closed loop. overtake_sim_core: the parts testable
+# without SUMO (settings from configs, demand, vehicle types, events, collisions, metrics,
+# outputs). overtake_sim: the libsumo side (network, world, the closed loop).
 overtake_add_library(overtake_sim_core overtake::sim_core
-  SOURCES settings.cc sensing.cc tracks.cc v2v.cc prediction.cc selection.cc instance_builder.cc
-          controller.cc events.cc collisions.cc metrics.cc outputs.cc perception.cc demand.cc vehicle_types.cc
-  DEPS overtake::formulation overtake::solvers_api overtake::config nlohmann_json::nlohmann_json)
+  SOURCES settings.cc events.cc collisions.cc metrics.cc outputs.cc run_outputs.cc demand.cc vehicle_types.cc
+  DEPS overtake::control overtake::config nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)
 find_path(SUMO_INCLUDE_DIR NAMES libsumo/libsumo.h REQUIRED)
 
 overtake_add_library(overtake_sim overtake::sim
-  SOURCES network.cc sumo_world.cc run.cc
+  SOURCES network.cc sumo_world.cc closed_loop.cc run.cc
   DEPS overtake::sim_core overtake::solver_config
   PRIVATE_DEPS ${SUMOCPP_LIBRARY})
 target_include_directories(overtake_sim PRIVATE ${SUMO_INCLUDE_DIR})

@@ -14,17 +14,17 @@ std::string Collision::Involved() const {
 namespace {
 
 struct Body {
-  const VehicleState* v;
+  const control::VehicleState* v;
   double lo, hi;
   double center() const { return (lo + hi) / 2; }
 };
 
-Collision Make(double time, const VehicleState& p, const VehicleState& q, const std::string& type) {
+Collision Make(double time, const control::VehicleState& p, const control::VehicleState& q, const std::string& type) {
   Collision c;
   c.time = time;
   const bool swap = q.id < p.id;
-  const VehicleState& a = swap ? q : p;
-  const VehicleState& b = swap ? p : q;
+  const control::VehicleState& a = swap ? q : p;
+  const control::VehicleState& b = swap ? p : q;
   c.a = a.id;
   c.b = b.id;
   c.a_cav = a.cav;
@@ -36,14 +36,14 @@ Collision Make(double time, const VehicleState& p, const VehicleState& q, const 
 
 }  // namespace
 
-std::vector<Collision> GeometricCollisions(double time, const Scene& previous, const Scene& current) {
+std::vector<Collision> GeometricCollisions(double time, const control::Scene& previous, const control::Scene& current) {
   std::vector<Collision> out;
   std::unordered_map<std::string, std::pair<int, double>> before;  // id -> (lane, center)
-  for (const VehicleState& v : previous) before[v.id] = {PhysicalLane(v), (v.x + RearX(v)) / 2};
+  for (const control::VehicleState& v : previous) before[v.id] = {control::PhysicalLane(v), (v.x + control::RearX(v)) / 2};
   for (int lane = 0; lane < 2; ++lane) {
     std::vector<Body> bodies;
-    for (const VehicleState& v : current)
-      if (PhysicalLane(v) == lane) bodies.push_back({&v, std::min(v.x, RearX(v)), std::max(v.x, RearX(v))});
+    for (const control::VehicleState& v : current)
+      if (control::PhysicalLane(v) == lane) bodies.push_back({&v, std::min(v.x, control::RearX(v)), std::max(v.x, control::RearX(v))});
     std::sort(bodies.begin(), bodies.end(), [](const Body& a, const Body& b) { return a.lo < b.lo; });
     for (size_t i = 0; i < bodies.size(); ++i) {
       // Every later body starting before this one ends overlaps it.

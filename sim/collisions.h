@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/scene.h"
+#include "control/scene.h"
 
 namespace overtake::sim {
 
@@ -26,7 +26,7 @@ struct Collision {
 //   overlap:  bodies [min(rear, front), max(rear, front)] of two vehicles in one lane intersect;
 //   crossed:  two vehicles in the same lane at this and the previous step whose centers
 //             changed order (they passed through each other between steps).
-std::vector<Collision> GeometricCollisions(double time, const Scene& previous, const Scene& current);
+std::vector<Collision> GeometricCollisions(double time, const control::Scene& previous, const control::Scene& current);
 
 // Keeps the first report of each unordered pair (SUMO repeats a collision every step
 // with collision.action=warn, and both checks may see the same one).

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "config/config.h"
-#include "sim/scene.h"
+#include "control/scene.h"
 #include "sim/vehicle_types.h"
 
 namespace overtake::sim {
@@ -15,7 +15,7 @@ Insertion Demand::Make(bool cav, int dir) {
   Insertion in;
   in.cav = cav;
   in.dir = dir;
-  in.id = std::string(cav ? "cav" : "hdv") + (dir == kForward ? ".ab." : ".ba.") + std::to_string(count_[cav][dir]++);
+  in.id = std::string(cav ? "cav" : "hdv") + (dir == control::kForward ? ".ab." : ".ba.") + std::to_string(count_[cav][dir]++);
   std::normal_distribution<double> g(0.0, 1.0);
   const double draw = g(rng_);
   in.desired_speed = HdvDesiredSpeed(traffic_, draw);
@@ -25,7 +25,7 @@ Insertion Demand::Make(bool cav, int dir) {
 std::vector<Insertion> Demand::Step() {
   std::vector<Insertion> out;
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int dir : {kForward, kBackward}) {
+  for (int dir : {control::kForward, control::kBackward}) {
     const double arrival = u(rng_);
     const double type = u(rng_);
     if (arrival < p_) out.push_back(Make(type < traffic_.penetration, dir));
@@ -48,7 +48,7 @@ std::vector<Insertion> ParseScenario(const std::vector<std::string>& entries) {
     if (f[0] != "cav" && f[0] != "hdv") throw bad("type must be cav or hdv");
     if (f[1] != "ab" && f[1] != "ba") throw bad("dir must be ab or ba");
     in.cav = f[0] == "cav";
-    in.dir = f[1] == "ab" ? kForward : kBackward;
+    in.dir = f[1] == "ab" ? control::kForward : control::kBackward;
     try {
       in.pos = std::stod(f[2]);
       in.speed = std::stod(f[3]);

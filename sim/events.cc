@@ -4,12 +4,12 @@
 
 namespace overtake::sim {
 
-double GapToOncoming(const VehicleState& ego, const Scene& scene, double road_length) {
-  const Frame f{ego.dir, road_length};
+double GapToOncoming(const control::VehicleState& ego, const control::Scene& scene, double road_length) {
+  const control::Frame f{ego.dir, road_length};
   const double s = f.S(ego.x);
   double gap = std::numeric_limits<double>::infinity();
-  for (const VehicleState& p : scene) {
-    if (p.dir == ego.dir || PhysicalLane(p) != PhysicalLane(ego)) continue;
+  for (const control::VehicleState& p : scene) {
+    if (p.dir == ego.dir || control::PhysicalLane(p) != control::PhysicalLane(ego)) continue;
     const double g = f.S(p.x) - s;
     if (g >= -p.length - ego.length) gap = std::min(gap, g);  // ahead (or overlapping)
   }
@@ -22,9 +22,9 @@ void EventDetector::Close(Attempt a, double time, const std::string& outcome) {
   done_.push_back(std::move(a));
 }
 
-void EventDetector::Update(double time, const Scene& scene) {
-  std::map<std::string, const VehicleState*> by_id;
-  for (const VehicleState& v : scene) by_id[v.id] = &v;
+void EventDetector::Update(double time, const control::Scene& scene) {
+  std::map<std::string, const control::VehicleState*> by_id;
+  for (const control::VehicleState& v : scene) by_id[v.id] = &v;
   // Attempts whose CAV left the road.
   for (auto it = open_.begin(); it != open_.end();) {
     if (!by_id.count(it->first)) {
@@ -34,9 +34,9 @@ void EventDetector::Update(double time, const Scene& scene) {
       ++it;
     }
   }
-  for (const VehicleState& v : scene) {
+  for (const control::VehicleState& v : scene) {
     if (!v.cav) continue;
-    const Frame f{v.dir, road_length_};
+    const control::Frame f{v.dir, road_length_};
     auto it = open_.find(v.id);
     if (v.opposite && it == open_.end()) {
       Attempt a;
@@ -46,7 +46,7 @@ void EventDetector::Update(double time, const Scene& scene) {
       a.start_s = f.S(v.x);
       // Ahead at the start: same-direction vehicles in the own (original) lane with a front
       // ahead of the CAV's front, measured at the step it entered the oncoming lane.
-      for (const VehicleState& p : scene)
+      for (const control::VehicleState& p : scene)
         if (p.id != v.id && p.dir == v.dir && !p.opposite && f.S(p.x) > f.S(v.x)) a.ahead_at_start.insert(p.id);
       a.min_gap_oncoming = GapToOncoming(v, scene, road_length_);
       open_.emplace(v.id, std::move(a));
@@ -65,7 +65,7 @@ void EventDetector::Update(double time, const Scene& scene) {
       Close(std::move(a), time, outcome);
     }
   }
-  for (auto& [id, a] : open_) a.end_s = Frame{a.dir, road_length_}.S(by_id[id]->x);
+  for (auto& [id, a] : open_) a.end_s = control::Frame{a.dir, road_length_}.S(by_id[id]->x);
 }
 
 void EventDetector::Finish(double time) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
+#include "control/scene.h"
 
 namespace overtake::sim {
 
@@ -17,7 +17,7 @@ namespace overtake::sim {
 // while in the oncoming lane ends its attempt as a failure ("left" / "unfinished").
 struct Attempt {
   std::string cav;
-  int dir = kForward;
+  int dir = control::kForward;
   double start = 0.0, end = 0.0;  // s
   double start_s = 0.0, end_s = 0.0;  // CAV position in its frame, m
   std::set<std::string> ahead_at_start;  // same-direction own-lane vehicles ahead at start
@@ -31,7 +31,7 @@ class EventDetector {
  public:
   explicit EventDetector(double road_length) : road_length_(road_length) {}
   // Call once per simulation step with the CAVs' and everyone's states.
-  void Update(double time, const Scene& scene);
+  void Update(double time, const control::Scene& scene);
   // Closes attempts still open at the end of the run.
   void Finish(double time);
   const std::vector<Attempt>& attempts() const { return done_; }
@@ -48,6 +48,6 @@ class EventDetector {
 
 // Bumper gap from `ego` to the nearest opposite-direction vehicle ahead of it in its
 // physical lane (front to front, the two fronts face each other); +inf when none.
-double GapToOncoming(const VehicleState& ego, const Scene& scene, double road_length);
+double GapToOncoming(const control::VehicleState& ego, const control::Scene& scene, double road_length);
 
 }  // namespace overtake::sim

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/choices.h"
+
 namespace overtake::sim {
 
 SampleStats ComputeStats(std::vector<double> x) {
@@ -23,9 +25,9 @@ SampleStats ComputeStats(std::vector<double> x) {
   return s;
 }
 
-void Metrics::OnStep(double time, const Scene& scene) {
+void Metrics::OnStep(double time, const control::Scene& scene) {
   if (!Measuring(time)) return;
-  for (const VehicleState& v : scene) {
+  for (const control::VehicleState& v : scene) {
     if (v.cav) {
       cav_speed_sum_ += v.speed;
       ++cav_samples_;
@@ -42,11 +44,11 @@ void Metrics::OnArrived(double time, int dir) {
   if (Measuring(time)) ++arrived_[dir];
 }
 
-void Metrics::OnSolve(const std::string& backend, double ms, int fallback_kind, bool measured) {
+void Metrics::OnSolve(const std::string& backend, double ms, control::FallbackKind fallback, bool measured) {
   solve_ms_[backend].push_back(ms);
   ++solves_;
-  ++fallback_kinds_[fallback_kind];
-  if (fallback_kind > 0) {
+  ++fallback_kinds_[fallback];
+  if (fallback != control::FallbackKind::kNone) {
     ++fallbacks_;
     if (measured) ++fallbacks_measured_;
   }
@@ -107,7 +109,11 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
   j["solves"] = solves_;
   j["fallbacks"] = fallbacks_;
   j["fallbacks_measured"] = fallbacks_measured_;
-  j["fallbacks_by_kind"] = {{"relaxed", fallback_kinds_[1]}, {"brake", fallback_kinds_[2]}};
+  j["fallbacks_by_kind"] = nlohmann::json::object();
+  for (control::FallbackKind kind : {control::FallbackKind::kRelaxed, control::FallbackKind::kBrake}) {
+    auto it = fallback_kinds_.find(kind);
+    j["fallbacks_by_kind"][std::string(config::ToString(kind))] = it == fallback_kinds_.end() ? 0 : it->second;
+  }
   return j;
 }
 

@@ -10,7 +10,8 @@
 
 #include "sim/collisions.h"
 #include "sim/events.h"
-#include "sim/scene.h"
+#include "control/controller.h"
+#include "control/scene.h"
 
 namespace overtake::sim {
 
@@ -27,11 +28,11 @@ class Metrics {
 
   bool Measuring(double time) const { return time >= warmup_ - 1e-9; }
   // Per step: time-mean speeds of CAVs and HDVs and the vehicles seen in the measured window.
-  void OnStep(double time, const Scene& scene);
+  void OnStep(double time, const control::Scene& scene);
   void OnArrived(double time, int dir);
   void OnTeleports(int count) { teleports_ += count; }
-  // One MPC solve; fallback_kind 0 none, 1 relaxed re-solve, 2 braking rule.
-  void OnSolve(const std::string& backend, double ms, int fallback_kind, bool measured);
+  // One MPC solve and who decided the period.
+  void OnSolve(const std::string& backend, double ms, control::FallbackKind fallback, bool measured);
   // A further solve (the fallback's re-solve): its time only.
   void OnSolveTime(const std::string& backend, double ms) { solve_ms_[backend].push_back(ms); }
 
@@ -48,7 +49,7 @@ class Metrics {
   std::set<std::string> cavs_, hdvs_;
   int arrived_[2] = {0, 0};
   int teleports_ = 0, fallbacks_ = 0, fallbacks_measured_ = 0, solves_ = 0;
-  int fallback_kinds_[3] = {0, 0, 0};
+  std::map<control::FallbackKind, int> fallback_kinds_;
   std::map<std::string, std::vector<double>> solve_ms_;
 };
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "config/choice.h"
+#include "sim/choices.h"
+
 namespace overtake::sim {
 
 bool SimulationSettings::IsValid(std::string* why) const {
@@ -23,26 +26,7 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(traffic.penetration >= 0 && traffic.penetration <= 1)) return fail("traffic.penetration: must be in [0, 1]");
   if (!(traffic.hdv_speed > 0)) return fail("traffic.hdv_speed: must be > 0");
   if (!(traffic.hdv_sigma >= 0 && traffic.hdv_sigma <= 1)) return fail("traffic.hdv_sigma: must be in [0, 1]");
-  if (cav.mode != "single" && cav.mode != "cooperative" && cav.mode != "global")
-    return fail("cav.mode: must be single, cooperative or global, got \"" + cav.mode + "\"");
-  if (!(cav.sensor_range > 0)) return fail("cav.sensor_range: must be > 0");
-  if (!(cav.half_width > 0)) return fail("cav.half_width: must be > 0");
-  if (cav.max_observed < 1) return fail("cav.max_observed: must be >= 1");
-  if (!(cav.comm_range >= 0)) return fail("cav.comm_range: must be >= 0");
-  if (!(cav.v2v_delay >= 0)) return fail("cav.v2v_delay: must be >= 0");
-  if (!(cav.v2v_loss >= 0 && cav.v2v_loss <= 1)) return fail("cav.v2v_loss: must be in [0, 1]");
-  if (cav.memory < 1) return fail("cav.memory: must be >= 1");
-  if (cav.accel_horizon < 0) return fail("cav.accel_horizon: must be >= 0");
-  if (!(cav.length > 0)) return fail("cav.length: must be > 0");
-  if (control.horizon < 1) return fail("control.horizon: must be >= 1");
-  if (!(control.period > 0)) return fail("control.period: must be > 0");
-  if (!(control.limits.v_max > 0)) return fail("control.v_max: must be > 0");
-  if (!(control.limits.a_max > 0)) return fail("control.a_max: must be > 0");
-  if (!(control.limits.a_min < 0)) return fail("control.a_min: must be < 0");
-  if (!(control.time_limit_ms > 0)) return fail("control.time_limit_ms: must be > 0");
-  if (!(control.fallback_margin_scale >= 0 && control.fallback_margin_scale <= 1))
-    return fail("control.fallback_margin_scale: must be in [0, 1]");
-  if (!(control.fallback_decel > 0)) return fail("control.fallback_decel: must be > 0");
+  if (!cav.IsValid(why) || !control.IsValid(why)) return false;
   return true;
 }
 
@@ -74,8 +58,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   t.hdv_opposite_overtaking = c.Boolean("traffic.hdv_opposite_overtaking", t.hdv_opposite_overtaking);
   t.scenario = c.StringList("traffic.scenario", t.scenario);
 
-  CavSettings& v = s.cav;
-  v.mode = c.String("cav.mode", v.mode);
+  control::CavSettings& v = s.cav;
+  v.mode = config::ReadChoice(c, "cav.mode", v.mode);
   v.sensor_range = c.Number("cav.sensor_range", v.sensor_range);
   v.half_width = c.Number("cav.half_width", v.half_width);
   v.max_observed = c.Integer("cav.max_observed", v.max_observed);
@@ -88,7 +72,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
 
-  ControlSettings& k = s.control;
+  control::ControlSettings& k = s.control;
   k.horizon = c.Integer("control.horizon", k.horizon);
   k.period = c.Number("control.period", k.period);
   k.limits.v_max = c.Number("control.v_max", k.limits.v_max);

@@ -41,7 +41,7 @@ SumoWorld::~SumoWorld() {
 }
 
 void SumoWorld::Insert(const Insertion& in) {
-  const std::string route = in.dir == kForward ? kRouteForward : kRouteBackward;
+  const std::string route = in.dir == control::kForward ? kRouteForward : kRouteBackward;
   const std::string type = in.cav ? kCavType : kHdvType;
   const std::string pos = in.pos >= 0 ? std::to_string(in.pos) : "base";
   const std::string speed = in.speed >= 0 ? std::to_string(in.speed) : "max";
@@ -50,8 +50,12 @@ void SumoWorld::Insert(const Insertion& in) {
     libsumo::Vehicle::setMaxSpeed(in.id, in.desired_speed);
     libsumo::Vehicle::setParameter(in.id, "laneChangeModel.lcOpposite",
                                    settings_.traffic.hdv_opposite_overtaking ? "1" : "0");
-  } else {
+  } else if (control::IsMpcMode(settings_.cav.mode)) {
     libsumo::Vehicle::setLaneChangeMode(in.id, 0);
+  } else {
+    // Baselines: SUMO drives the CAV; only sumo-lc2013 may use the opposite lane.
+    libsumo::Vehicle::setParameter(in.id, "laneChangeModel.lcOpposite",
+                                   settings_.cav.mode == control::Mode::kSumoLc2013 ? "1" : "0");
   }
   info_[in.id] = {in.cav, in.dir, in.cav ? settings_.cav.length : 5.0};
 }
@@ -60,12 +64,12 @@ void SumoWorld::Step() { libsumo::Simulation::step(); }
 
 double SumoWorld::Time() const { return libsumo::Simulation::getTime(); }
 
-Scene SumoWorld::ReadScene() const {
-  Scene scene;
+control::Scene SumoWorld::ReadScene() const {
+  control::Scene scene;
   for (const std::string& id : libsumo::Vehicle::getIDList()) {
     auto it = info_.find(id);
     if (it == info_.end()) continue;
-    VehicleState v;
+    control::VehicleState v;
     v.id = id;
     v.cav = it->second.cav;
     v.dir = it->second.dir;
@@ -73,7 +77,7 @@ Scene SumoWorld::ReadScene() const {
     v.x = libsumo::Vehicle::getPosition(id).x;
     v.speed = libsumo::Vehicle::getSpeed(id);
     const std::string lane = libsumo::Vehicle::getLaneID(id);
-    const std::string own = v.dir == kForward ? kEdgeForward : kEdgeBackward;
+    const std::string own = v.dir == control::kForward ? kEdgeForward : kEdgeBackward;
     v.opposite = lane.rfind(own + "_", 0) != 0 && lane.rfind(":", 0) != 0;
     scene.push_back(std::move(v));
   }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sim/demand.h"
-#include "sim/scene.h"
+#include "control/scene.h"
 #include "sim/settings.h"
 
 namespace overtake::sim {
@@ -31,7 +31,7 @@ class SumoWorld {
   double Time() const;
   // Every vehicle on the road: x from the front bumper's position, `opposite` from the lane
   // id (a vehicle of AB on lane BA_0 drives in the opposite lane; getLaneIndex cannot tell).
-  Scene ReadScene() const;
+  control::Scene ReadScene() const;
   // Vehicles that departed / arrived in the last step (arrived ones with their direction).
   std::vector<std::string> Departed() const;
   std::vector<std::pair<std::string, int>> Arrived();

@@ -1,17 +1,9 @@
-#include "sim/perception.h"
+#include "control/perception.h"
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-namespace overtake::sim {
-
-Mode ModeFromString(const std::string& mode) {
-  if (mode == "single") return Mode::kSingle;
-  if (mode == "cooperative") return Mode::kCooperative;
-  if (mode == "global") return Mode::kGlobal;
-  throw std::invalid_argument("cav.mode: unknown mode \"" + mode + "\"");
-}
+namespace overtake::control {
 
 void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent) {
   for (Track& t : known) {
@@ -34,28 +26,29 @@ std::vector<int> DecisionOrder(const Scene& scene, double road_length) {
 
 namespace {
 
-ChannelSettings MakeChannel(const SimulationSettings& s) {
+ChannelSettings MakeChannel(const CavSettings& s, double period) {
   ChannelSettings c;
-  c.range = s.cav.comm_range;
-  c.delay_periods = static_cast<int>(std::lround(s.cav.v2v_delay / s.control.period));
-  c.loss = s.cav.v2v_loss;
+  c.range = s.comm_range;
+  c.delay_periods = static_cast<int>(std::lround(s.v2v_delay / period));
+  c.loss = s.v2v_loss;
   return c;
 }
 
 }  // namespace
 
-Perception::Perception(const SimulationSettings& settings, std::uint64_t seed)
-    : settings_(settings), mode_(ModeFromString(settings.cav.mode)), channel_(MakeChannel(settings), seed) {
-  sensor_.range = settings.cav.sensor_range;
-  sensor_.lane_width = settings.road.lane_width;
-  sensor_.half_width = settings.cav.half_width;
-  sensor_.max_observed = settings.cav.max_observed;
-  sensor_.adjacent_follower = settings.cav.sense_adjacent_follower;
+Perception::Perception(const CavSettings& settings, double road_length, double lane_width, double period,
+                       std::uint64_t seed)
+    : settings_(settings), road_length_(road_length), channel_(MakeChannel(settings, period), seed) {
+  sensor_.range = settings.sensor_range;
+  sensor_.lane_width = lane_width;
+  sensor_.half_width = settings.half_width;
+  sensor_.max_observed = settings.max_observed;
+  sensor_.adjacent_follower = settings.sense_adjacent_follower;
 }
 
 void Perception::Sense(double time, const Scene& scene) {
-  const int memory = settings_.cav.memory;
-  if (mode_ == Mode::kGlobal) {
+  const int memory = settings_.memory;
+  if (settings_.mode == Mode::kGlobal) {
     for (const VehicleState& v : scene) global_.Observe(time, v, memory);
     global_.Expire(time, 0.0);
     return;
@@ -64,9 +57,9 @@ void Perception::Sense(double time, const Scene& scene) {
   for (const VehicleState& cav : scene) {
     if (!cav.cav) continue;
     TrackStore& store = stores_[cav.id];
-    for (int i : ObservedSet(cav, scene, sensor_, settings_.road.length)) store.Observe(time, scene[i], memory);
-    store.Expire(time, settings_.cav.track_timeout);
-    if (mode_ == Mode::kCooperative) {
+    for (int i : ObservedSet(cav, scene, sensor_, road_length_)) store.Observe(time, scene[i], memory);
+    store.Expire(time, settings_.track_timeout);
+    if (settings_.mode == Mode::kCooperative) {
       Message m;
       m.sender = cav.id;
       m.time = time;
@@ -78,14 +71,14 @@ void Perception::Sense(double time, const Scene& scene) {
       messages.push_back(std::move(m));
     }
   }
-  if (mode_ == Mode::kCooperative) {
+  if (settings_.mode == Mode::kCooperative) {
     self_.Expire(time, 0.0);
     channel_.Broadcast(std::move(messages));
   }
 }
 
 std::vector<Track> Perception::Known(const VehicleState& cav, double time) {
-  if (mode_ == Mode::kGlobal) {
+  if (settings_.mode == Mode::kGlobal) {
     std::vector<Track> out;
     for (const auto& [id, t] : global_.tracks())
       if (id != cav.id) out.push_back(t);
@@ -94,8 +87,8 @@ std::vector<Track> Perception::Known(const VehicleState& cav, double time) {
   // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.
   std::vector<Track> own;
   for (const auto& [id, t] : stores_[cav.id].tracks()) own.push_back(t);
-  if (mode_ == Mode::kSingle) return MergeKnown(cav.id, own, {}, time);
+  if (settings_.mode == Mode::kSingle) return MergeKnown(cav.id, own, {}, time);
   return MergeKnown(cav.id, own, channel_.Deliver(cav.id, cav.x), time);
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

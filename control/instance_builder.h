@@ -4,11 +4,11 @@
 #include <vector>
 
 #include "formulation/instance.h"
-#include "sim/scene.h"
-#include "sim/selection.h"
-#include "sim/settings.h"
+#include "control/scene.h"
+#include "control/selection.h"
+#include "control/settings.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 inline constexpr const char* kRoadEndId = "road_end";
 inline constexpr const char* kHaltedLeaderId = "halted_leader_block";
@@ -34,6 +34,6 @@ bool OncomingLaneBlockedByHaltedLeader(const formulation::Instance& instance, co
 // (SUMO) cannot leave the lane behind a halted leader, so the MPC must not plan it
 // (docs/decisions/sim.md, "Refused lane changes").
 formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame, const std::vector<Selected>& selected,
-                                    const SimulationSettings& settings);
+                                    const ControlSettings& control, int accel_horizon);
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

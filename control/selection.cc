@@ -1,8 +1,8 @@
-#include "sim/selection.h"
+#include "control/selection.h"
 
 #include <algorithm>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 std::vector<Selected> SelectVehicles(const Frame& frame, double ego_s, const std::vector<Track>& known,
                                      const SelectionLimits& limits) {
@@ -28,4 +28,4 @@ std::vector<Selected> SelectVehicles(const Frame& frame, double ego_s, const std
   return out;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -3,10 +3,10 @@
 
 #include <vector>
 
-#include "sim/scene.h"
-#include "sim/tracks.h"
+#include "control/scene.h"
+#include "control/tracks.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 struct Selected {
   Track track;
@@ -29,4 +29,4 @@ struct SelectionLimits {
 std::vector<Selected> SelectVehicles(const Frame& frame, double ego_s, const std::vector<Track>& known,
                                      const SelectionLimits& limits = {});
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

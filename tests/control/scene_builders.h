@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "sim/scene.h"
-#include "sim/tracks.h"
+#include "control/scene.h"
+#include "control/tracks.h"
 
-namespace overtake::sim::testing {
+namespace overtake::control::testing {
 
 inline VehicleState Veh(const std::string& id, int dir, double x, double speed, bool opposite = false,
                         bool cav = false) {
@@ -28,4 +28,4 @@ inline Track TrackOf(const VehicleState& v, double time, std::vector<double> spe
   return t;
 }
 
-}  // namespace overtake::sim::testing
+}  // namespace overtake::control::testing

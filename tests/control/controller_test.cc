@@ -1,25 +1,16 @@
-// Instance building, the controller (with a test-only fake backend), events, collisions,
-// metrics and outputs on hand-made scenes.
+// Instance building and the controller (with a test-only fake backend) on hand-made scenes.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
-#include <filesystem>
-#include <fstream>
-
+#include "control/controller.h"
+#include "control/instance_builder.h"
+#include "control/selection.h"
 #include "formulation/instance_io.h"
-#include "sim/collisions.h"
-#include "sim/controller.h"
-#include "sim/demand.h"
-#include "sim/events.h"
-#include "sim/instance_builder.h"
-#include "sim/metrics.h"
-#include "sim/outputs.h"
-#include "sim/selection.h"
-#include "tests/sim/scene_builders.h"
+#include "tests/control/scene_builders.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 namespace {
 
 using testing::TrackOf;
@@ -62,14 +53,15 @@ class FakeBackend : public solvers::Backend {
 };
 
 TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
-  SimulationSettings settings;
-  settings.control.cautious_leaders = false;  // the paper's prediction for every vehicle
+  ControlSettings settings;
+  const int accel_horizon = CavSettings{}.accel_horizon;
+  settings.cautious_leaders = false;  // the paper's prediction for every vehicle
   const VehicleState ego = Veh("cav", kBackward, 1500, 15, false, true);  // s = 500
   const Frame frame{kBackward, kL};
   std::vector<Track> known = {TrackOf(Veh("lead", kBackward, 1460, 10), 0, {9, 9.5, 10}),
                               TrackOf(Veh("onc", kForward, 1300, 12), 0)};
   const auto sel = SelectVehicles(frame, frame.S(ego.x), known);
-  const formulation::Instance in = BuildInstance(ego, frame, sel, settings);
+  const formulation::Instance in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   formulation::ValidateInstance(in);
   EXPECT_EQ(in.horizon, 20);
   EXPECT_DOUBLE_EQ(in.dt, 0.5);
@@ -95,13 +87,14 @@ TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
 // the back of a queue; SUMO refuses a change to the opposite lane behind a leader halting
 // >= 1 s, and the CAV hit it. The oncoming lane is now blocked in such an instance.
 TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
-  SimulationSettings settings;
+  ControlSettings settings;
+  const int accel_horizon = CavSettings{}.accel_horizon;
   const Frame frame{kForward, kL};
   const VehicleState ego = Veh("cav", kForward, 1496.5, 20, false, true);
   const std::vector<Track> known = {TrackOf(Veh("stopped", kForward, 1551.7, 0.005), 0, {0.4, 0.1, 0.01, 0.005}),
                                     TrackOf(Veh("behind", kForward, 1419.7, 10.4), 0)};
   auto sel = SelectVehicles(frame, frame.S(ego.x), known);
-  formulation::Instance in = BuildInstance(ego, frame, sel, settings);
+  formulation::Instance in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   formulation::ValidateInstance(in);
   EXPECT_TRUE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
   ASSERT_EQ(in.vehicles.size(), 4u);  // stopped, behind, block, road end
@@ -115,31 +108,31 @@ TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
   // A moving leader: no block (overtaking stays possible).
   const std::vector<Track> moving = {TrackOf(Veh("slow", kForward, 1551.7, 6), 0, {6, 6, 6, 6})};
   sel = SelectVehicles(frame, frame.S(ego.x), moving);
-  in = BuildInstance(ego, frame, sel, settings);
+  in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
   for (const auto& v : in.vehicles) EXPECT_NE(v.id, kHaltedLeaderId);
 
   // A leader braking to a stop within the horizon is blocked too (SUMO would refuse later).
   const std::vector<Track> braking = {TrackOf(Veh("brakes", kForward, 1551.7, 3), 0, {9, 7, 5, 3})};
   sel = SelectVehicles(frame, frame.S(ego.x), braking);
-  in = BuildInstance(ego, frame, sel, settings);
+  in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   EXPECT_TRUE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
 
   // Already in the oncoming lane: nothing to refuse, no block.
   const VehicleState out = Veh("cav", kForward, 1496.5, 20, true, true);
   sel = SelectVehicles(frame, frame.S(out.x), known);
-  in = BuildInstance(out, frame, sel, settings);
+  in = BuildInstance(out, frame, sel, settings, accel_horizon);
   EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
 
   // A standing oncoming vehicle in the ego's lane is not SUMO's leader: no block.
   const std::vector<Track> oncoming = {TrackOf(Veh("onc", kBackward, 1600, 0, true), 0)};
   sel = SelectVehicles(frame, frame.S(ego.x), oncoming);
-  in = BuildInstance(ego, frame, sel, settings);
+  in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   EXPECT_FALSE(OncomingLaneBlockedByHaltedLeader(in, sel, kForward));
 
-  settings.control.halted_leader_block = false;
+  settings.halted_leader_block = false;
   sel = SelectVehicles(frame, frame.S(ego.x), known);
-  in = BuildInstance(ego, frame, sel, settings);
+  in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   for (const auto& v : in.vehicles) EXPECT_NE(v.id, kHaltedLeaderId);
 }
 
@@ -147,14 +140,15 @@ TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
 // in stop-and-go traffic, to keep accelerating, closed in at 20 m/s, and hit it when it
 // braked. Own-lane leaders are not predicted to accelerate; other vehicles keep the slope.
 TEST(InstanceBuilder, OwnLaneLeadersAreNotPredictedToAccelerate) {
-  SimulationSettings settings;
+  ControlSettings settings;
+  const int accel_horizon = CavSettings{}.accel_horizon;
   const Frame frame{kForward, kL};
   const VehicleState ego = Veh("cav", kForward, 400, 15, false, true);
   const std::vector<Track> known = {TrackOf(Veh("lead", kForward, 430, 10), 0, {7, 8, 9, 10}),
                                     TrackOf(Veh("follow", kForward, 370, 10), 0, {7, 8, 9, 10}),
                                     TrackOf(Veh("onc", kBackward, 700, 10), 0, {7, 8, 9, 10})};
   const auto sel = SelectVehicles(frame, frame.S(ego.x), known);
-  const formulation::Instance in = BuildInstance(ego, frame, sel, settings);
+  const formulation::Instance in = BuildInstance(ego, frame, sel, settings, accel_horizon);
   ASSERT_EQ(in.vehicles[0].id, "lead");
   for (double v : in.vehicles[0].v) EXPECT_DOUBLE_EQ(v, 10.0);
   ASSERT_EQ(in.vehicles[1].id, "follow");
@@ -164,7 +158,7 @@ TEST(InstanceBuilder, OwnLaneLeadersAreNotPredictedToAccelerate) {
   // A braking leader keeps its deceleration.
   const std::vector<Track> braking = {TrackOf(Veh("lead", kForward, 430, 10), 0, {13, 12, 11, 10})};
   const auto sel2 = SelectVehicles(frame, frame.S(ego.x), braking);
-  EXPECT_DOUBLE_EQ(BuildInstance(ego, frame, sel2, settings).vehicles[0].v[4], 6.0);
+  EXPECT_DOUBLE_EQ(BuildInstance(ego, frame, sel2, settings, accel_horizon).vehicles[0].v[4], 6.0);
 }
 
 TEST(Controller, WarmStartAfterAPlanAndFallbackWithoutOne) {
@@ -177,16 +171,15 @@ TEST(Controller, WarmStartAfterAPlanAndFallbackWithoutOne) {
   formulation::Instance in;
   in.ego.v = 10;
   Decision d1 = controller.Decide("c", in);
-  EXPECT_FALSE(d1.fallback);
+  EXPECT_EQ(d1.fallback, FallbackKind::kNone);
   EXPECT_DOUBLE_EQ(d1.target_speed, 9.0);
   Decision d2 = controller.Decide("c", in);
-  EXPECT_FALSE(d2.fallback);
+  EXPECT_EQ(d2.fallback, FallbackKind::kNone);
   Decision d3 = controller.Decide("c", in);  // infeasible, relaxed re-solve infeasible too
-  EXPECT_TRUE(d3.fallback);
-  EXPECT_EQ(d3.fallback_kind, 2);
+  EXPECT_EQ(d3.fallback, FallbackKind::kBrake);
   EXPECT_DOUBLE_EQ(d3.target_speed, 10 - cs.fallback_decel * 0.5);
   Decision d4 = controller.Decide("c", in);  // infeasible; relaxed re-solve finds a plan
-  EXPECT_EQ(d4.fallback_kind, 1);
+  EXPECT_EQ(d4.fallback, FallbackKind::kRelaxed);
   ASSERT_EQ(raw->had_warm_start.size(), 6u);
   EXPECT_EQ(raw->had_warm_start, (std::vector<bool>{false, true, true, false, false, false}));
   EXPECT_DOUBLE_EQ(raw->seen[3].margins.nominal, cs.margins.nominal * cs.fallback_margin_scale);
@@ -219,151 +212,5 @@ TEST(Fallback, ReturnsWhenTheOwnLaneGapAllowsElseBrakes) {
   EXPECT_EQ(FallbackDecision(in, cs).target_lane, 1);
 }
 
-Scene Road(double cav_x, bool cav_opposite, double hdv_x) {
-  return {Veh("cav", kForward, cav_x, 18, cav_opposite, true), Veh("hdv", kForward, hdv_x, 8),
-          Veh("onc", kBackward, 900, 10)};
-}
-
-TEST(Events, SuccessWhenAheadOfAVehicleItWasBehind) {
-  EventDetector ev(kL);
-  ev.Update(0.1, Road(100, false, 120));
-  ev.Update(0.2, Road(102, true, 121));
-  ev.Update(0.3, Road(140, true, 125));
-  ev.Update(0.4, Road(150, false, 126));
-  ASSERT_EQ(ev.attempts().size(), 1u);
-  const Attempt& a = ev.attempts()[0];
-  EXPECT_TRUE(a.success);
-  EXPECT_EQ(a.outcome, "success");
-  EXPECT_DOUBLE_EQ(a.start, 0.2);
-  EXPECT_DOUBLE_EQ(a.end, 0.4);
-  EXPECT_EQ(a.passed, 1);
-  EXPECT_NEAR(a.min_gap_oncoming, 900 - 140, 1e-9);
-}
-
-TEST(Events, FailedWhenReturningBehindAndOpenAtTheEnd) {
-  EventDetector ev(kL);
-  ev.Update(0.1, Road(100, true, 120));
-  ev.Update(0.2, Road(105, false, 121));  // returned, still behind
-  ev.Update(0.3, Road(106, true, 122));
-  ev.Finish(0.4);
-  ASSERT_EQ(ev.attempts().size(), 2u);
-  EXPECT_EQ(ev.attempts()[0].outcome, "failed");
-  EXPECT_FALSE(ev.attempts()[0].success);
-  EXPECT_EQ(ev.attempts()[1].outcome, "unfinished");
-  EXPECT_EQ(ev.TakeClosed().size(), 2u);
-  EXPECT_EQ(ev.TakeClosed().size(), 0u);
-}
-
-TEST(Events, LeftTheRoadWhileOvertaking) {
-  EventDetector ev(kL);
-  ev.Update(0.1, Road(1990, true, 1980));
-  ev.Update(0.2, {Veh("hdv", kForward, 1981, 8)});
-  ASSERT_EQ(ev.attempts().size(), 1u);
-  EXPECT_EQ(ev.attempts()[0].outcome, "left");
-}
-
-TEST(Collisions, OverlapCrossingAndDeduplication) {
-  Scene before = {Veh("a", kForward, 100, 10, false, true), Veh("b", kBackward, 120, 10, true)};
-  Scene overlap = {Veh("a", kForward, 100, 10, false, true), Veh("b", kBackward, 103, 10, true)};
-  // b (backward) in the forward lane: body [103, 108] overlaps a's [95, 100]? No: 103 > 100.
-  EXPECT_TRUE(GeometricCollisions(1, before, overlap).empty());
-  overlap[1].x = 98;  // b spans [98, 103], a spans [95, 100]
-  auto c = GeometricCollisions(1, before, overlap);
-  ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].type, "overlap");
-  EXPECT_EQ(c[0].Involved(), "cav-hdv");
-  // Passed through each other between steps: centers changed order, no overlap now.
-  Scene crossed = {Veh("a", kForward, 130, 10, false, true), Veh("b", kBackward, 90, 10, true)};
-  auto x = GeometricCollisions(1, before, crossed);
-  ASSERT_EQ(x.size(), 1u);
-  EXPECT_EQ(x[0].type, "crossed");
-  // Different lanes never collide.
-  Scene lanes = {Veh("a", kForward, 100, 10), Veh("b", kBackward, 98, 10)};
-  EXPECT_TRUE(GeometricCollisions(1, lanes, lanes).empty());
-  CollisionLog log;
-  EXPECT_TRUE(log.Add(c[0]));
-  EXPECT_FALSE(log.Add(x[0]));  // same pair
-  EXPECT_EQ(log.all().size(), 1u);
-}
-
-TEST(Metrics, StatsAndWarmup) {
-  const SampleStats s = ComputeStats({4, 1, 3, 2});
-  EXPECT_DOUBLE_EQ(s.mean, 2.5);
-  EXPECT_NEAR(s.std, std::sqrt(1.25), 1e-12);
-  EXPECT_DOUBLE_EQ(s.p50, 2);
-  EXPECT_DOUBLE_EQ(s.p99, 4);
-  EXPECT_DOUBLE_EQ(s.max, 4);
-  Metrics m(10, 100, 0.1);
-  m.OnStep(5, {Veh("c", kForward, 1, 20, false, true)});
-  m.OnStep(15, {Veh("c", kForward, 1, 10, false, true), Veh("h", kForward, 1, 8)});
-  Attempt early, late;
-  early.start = 5;
-  late.start = 20;
-  late.end = 23;
-  late.success = true;
-  late.min_gap_oncoming = 40;
-  const nlohmann::json j = m.MetricsJson({early, late}, CollisionLog());
-  EXPECT_EQ(j["attempts"], 1);
-  EXPECT_EQ(j["successes"], 1);
-  EXPECT_DOUBLE_EQ(j["mean_speed_cav"].get<double>(), 10);
-  EXPECT_DOUBLE_EQ(j["time_in_oncoming_s"].get<double>(), 3);
-  EXPECT_EQ(j["cavs"], 1);
-  EXPECT_EQ(j["hdvs"], 1);
-}
-
-TEST(Metrics, MeanCavSpeedIsNullWithoutMeasuredCavs) {
-  Metrics m(10, 100, 0.1);
-  m.OnStep(5, {Veh("c", kForward, 1, 20, false, true)});  // warm-up only
-  m.OnStep(15, {Veh("h", kForward, 1, 8)});
-  const nlohmann::json j = m.MetricsJson({}, CollisionLog());
-  EXPECT_TRUE(j["mean_speed_cav"].is_null()) << j["mean_speed_cav"];
-  EXPECT_DOUBLE_EQ(j["mean_speed_hdv"].get<double>(), 8);
-}
-
-TEST(Demand, RateAndPenetration) {
-  TrafficSettings t;
-  t.flow = 30;  // 0.5 veh/s per direction
-  t.penetration = 0.4;
-  Demand d(t, 0.1, 3);
-  int n = 0, cav = 0;
-  for (int k = 0; k < 36000; ++k)
-    for (const Insertion& in : d.Step()) {
-      ++n;
-      cav += in.cav;
-    }
-  EXPECT_NEAR(n / 2.0 / 3600.0, 0.5, 0.02);
-  EXPECT_NEAR(static_cast<double>(cav) / n, 0.4, 0.02);
-  const auto sc = ParseScenario({"cav:ab:50:10", "hdv:ba:120:6"});
-  ASSERT_EQ(sc.size(), 2u);
-  EXPECT_TRUE(sc[0].cav);
-  EXPECT_EQ(sc[1].dir, kBackward);
-  EXPECT_DOUBLE_EQ(sc[1].desired_speed, 6);
-  EXPECT_THROW(ParseScenario({"car:ab:1:1"}), config::ConfigError);
-}
-
-TEST(Outputs, AtomicWriteAndUncommittedCsvLeavesOldFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("overtake_sim_out_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  AtomicWriteFile(dir / "m.json", "old\n");
-  {
-    CsvFile f(dir / "m.json", {"a", "b"});
-    f.Row({"1", Cell("x,y")});
-  }  // not committed: the earlier file stays
-  std::ifstream in(dir / "m.json");
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "old");
-  {
-    CsvFile f(dir / "e.csv", {"a"});
-    f.Row({"1"});
-    f.Commit();
-  }
-  EXPECT_TRUE(std::filesystem::exists(dir / "e.csv"));
-  size_t files = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 2u);  // no temp files left
-  std::filesystem::remove_all(dir);
-}
-
 }  // namespace
-}  // namespace overtake::sim
+}  // namespace overtake::control

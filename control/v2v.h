@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/tracks.h"
+#include "control/tracks.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 // What one CAV broadcasts in one controller period: its own state and its observed tracks.
 struct Message {
@@ -55,4 +55,4 @@ class Channel {
   std::deque<std::vector<Message>> history_;  // newest last
 };
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,9 +1,9 @@
-#include "sim/sensing.h"
+#include "control/sensing.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace overtake::sim {
+namespace overtake::control {
 namespace {
 
 struct Seen {
@@ -66,4 +66,4 @@ std::vector<int> ObservedSet(const VehicleState& ego, const Scene& scene, const 
   return out;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

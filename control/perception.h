@@ -10,21 +10,18 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
-#include "sim/sensing.h"
-#include "sim/settings.h"
-#include "sim/tracks.h"
-#include "sim/v2v.h"
+#include "control/scene.h"
+#include "control/sensing.h"
+#include "control/settings.h"
+#include "control/tracks.h"
+#include "control/v2v.h"
 
-namespace overtake::sim {
-
-enum class Mode { kSingle, kCooperative, kGlobal };
-Mode ModeFromString(const std::string& mode);  // "single" | "cooperative" | "global"
+namespace overtake::control {
 
 // Lane-change intent (a turn signal, seen by whoever sees the vehicle): CAVs decide one after
 // another within a period, most advanced first, and a CAV that already commanded a lane change
 // in this period is known in its new lane to the CAVs deciding after it. Without it, two CAVs
-// that decide at the same instant both switch lanes and meet again (docs/decisions-sim.md).
+// that decide at the same instant both switch lanes and meet again (docs/decisions/sim.md).
 void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent);
 
 // Order in which the CAVs of `scene` decide: by position along their own direction of
@@ -33,7 +30,9 @@ std::vector<int> DecisionOrder(const Scene& scene, double road_length);
 
 class Perception {
  public:
-  Perception(const SimulationSettings& settings, std::uint64_t seed);
+  // `road_length` and `lane_width` are the road's (m), `period` the controller period Ts (s):
+  // a V2V delay is counted in whole periods.
+  Perception(const CavSettings& settings, double road_length, double lane_width, double period, std::uint64_t seed);
   // Senses at `time`: each CAV updates its tracks from its observed set (global mode: one
   // store of every vehicle); in cooperative mode each CAV then broadcasts its state and tracks.
   void Sense(double time, const Scene& scene);
@@ -46,8 +45,8 @@ class Perception {
   }
 
  private:
-  SimulationSettings settings_;
-  Mode mode_;
+  CavSettings settings_;
+  double road_length_;
   SensorSettings sensor_;
   Channel channel_;
   std::map<std::string, TrackStore> stores_;
@@ -55,4 +54,4 @@ class Perception {
   TrackStore self_;    // cooperative mode: each CAV's own state and speed memory, sent with its tracks
 };
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

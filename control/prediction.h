@@ -3,7 +3,7 @@
 
 #include <vector>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 // Least-squares slope of samples y_0..y_{n-1} taken one step apart:
 //   m = Σ (k - k̄)(y_k - ȳ) / Σ (k - k̄)²,  in units of y per step; 0 when n < 2.
@@ -25,4 +25,4 @@ std::vector<double> PredictSpeeds(const std::vector<double>& memory, double v_no
 // sign = +1 for a vehicle travelling with the ego, -1 for an oncoming one.
 std::vector<double> PredictPositions(double s0, double sign, const std::vector<double>& speeds, double dt);
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,8 +1,8 @@
-#include "sim/v2v.h"
+#include "control/v2v.h"
 
 #include <cmath>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 Track AgedTo(const Track& track, double now) {
   Track out = track;
@@ -47,4 +47,4 @@ std::vector<Message> Channel::Deliver(const std::string& receiver, double receiv
   return out;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,13 +1,12 @@
-#include "sim/controller.h"
+#include "control/controller.h"
 
 #include <algorithm>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 Decision FallbackDecision(const formulation::Instance& in, const ControlSettings& settings) {
   Decision d;
-  d.fallback = true;
-  d.fallback_kind = 2;
+  d.fallback = FallbackKind::kBrake;
   // Brake at the fallback rate, or at the full rate |A_min| when a vehicle ahead in the
   // current lane is already inside its clearance Lp + mp(1).
   double decel = settings.fallback_decel;
@@ -87,8 +86,7 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
     solvers::Solution second = backend_->Solve(relaxed, cold);
     d.relaxed_solution = second;
     if (solvers::HasPlan(second.status) && !second.plan.u.empty()) {
-      d.fallback = true;
-      d.fallback_kind = 1;
+      d.fallback = FallbackKind::kRelaxed;
       d.target_lane = second.plan.lane.front();
       // Staying in the own lane, the relaxed plan must not close in further: u(1) <= v0.
       d.target_speed = instance.ego.lane == formulation::kOwnLane && d.target_lane == formulation::kOwnLane
@@ -107,4 +105,4 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
   return f;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

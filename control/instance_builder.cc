@@ -1,10 +1,10 @@
-#include "sim/instance_builder.h"
+#include "control/instance_builder.h"
 
 #include <algorithm>
 
-#include "sim/prediction.h"
+#include "control/prediction.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 bool OncomingLaneBlockedByHaltedLeader(const formulation::Instance& in, const std::vector<Selected>& selected,
                                        int ego_dir) {
@@ -22,8 +22,7 @@ bool OncomingLaneBlockedByHaltedLeader(const formulation::Instance& in, const st
 }
 
 formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame, const std::vector<Selected>& selected,
-                                    const SimulationSettings& settings) {
-  const ControlSettings& k = settings.control;
+                                    const ControlSettings& k, int accel_horizon) {
   formulation::Instance in;
   in.horizon = k.horizon;
   in.dt = k.period;
@@ -39,7 +38,7 @@ formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame,
     v.id = c.track.state.id;
     v.lane = c.lane;
     v.length = c.track.state.length;
-    v.v = PredictSpeeds(c.track.speeds, c.track.state.speed, k.limits.v_max, k.horizon, settings.cav.accel_horizon);
+    v.v = PredictSpeeds(c.track.speeds, c.track.state.speed, k.limits.v_max, k.horizon, accel_horizon);
     // A leader in the ego's lane and direction is not predicted to speed up (beyond the paper):
     // extrapolating a start-up in stop-and-go traffic let followers close in on a leader
     // that then braked (docs/decisions/sim.md, "Refused lane changes").
@@ -73,4 +72,4 @@ formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame,
   return in;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

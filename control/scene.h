@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 // Direction of travel: kForward drives A -> B (+x), kBackward B -> A (-x).
 inline constexpr int kForward = 0;
@@ -51,4 +51,4 @@ struct Frame {
 // Body interval [rear, front] of a vehicle on the global axis.
 inline double RearX(const VehicleState& v) { return v.x - DirSign(v.dir) * v.length; }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include "sim/scene.h"
+#include "control/scene.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 struct SensorSettings {
   double range = 150.0;       // L_s, m
@@ -37,4 +37,4 @@ Visibility ComputeVisibility(const VehicleState& ego, const Scene& scene, const 
 std::vector<int> ObservedSet(const VehicleState& ego, const Scene& scene, const SensorSettings& s,
                              double road_length);
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -9,17 +9,19 @@
 
 #include "formulation/instance.h"
 #include "formulation/plan.h"
-#include "sim/settings.h"
+#include "control/settings.h"
 #include "solvers/backend.h"
 #include "solvers/solution.h"
 
-namespace overtake::sim {
+namespace overtake::control {
+
+// Who decided a period when the backend returned no plan (names in sim/choices.h).
+enum class FallbackKind { kNone, kRelaxed, kBrake };
 
 struct Decision {
   double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
   int target_lane = 0;        // lane for the period (D(1)), in the CAV's frame
-  bool fallback = false;      // the backend returned no plan; the fallback decided
-  int fallback_kind = 0;      // 0 none, 1 relaxed-margin re-solve, 2 braking rule
+  FallbackKind fallback = FallbackKind::kNone;  // kNone: the backend's plan
   solvers::Solution solution;           // the solve of the instance itself
   std::optional<solvers::Solution> relaxed_solution;  // the fallback's re-solve, when run
 };
@@ -59,4 +61,4 @@ class Controller {
   std::map<std::string, formulation::Plan> previous_;
 };
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -3,14 +3,14 @@
 
 #include <algorithm>
 
-#include "sim/perception.h"
-#include "sim/prediction.h"
-#include "sim/selection.h"
-#include "sim/sensing.h"
-#include "sim/v2v.h"
-#include "tests/sim/scene_builders.h"
+#include "control/perception.h"
+#include "control/prediction.h"
+#include "control/selection.h"
+#include "control/sensing.h"
+#include "control/v2v.h"
+#include "tests/control/scene_builders.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 namespace {
 
 using testing::TrackOf;
@@ -211,4 +211,4 @@ TEST(Intent, LaneChangeCommandedEarlierInThePeriodIsSeen) {
 }
 
 }  // namespace
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,6 +1,6 @@
-#include "sim/tracks.h"
+#include "control/tracks.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 void TrackStore::Observe(double time, const VehicleState& v, int memory) {
   Track& t = tracks_[v.id];
@@ -24,4 +24,4 @@ std::vector<Track> TrackStore::ObservedAt(double time) const {
   return out;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.h"
+#include "control/scene.h"
 
-namespace overtake::sim {
+namespace overtake::control {
 
 struct Track {
   VehicleState state;          // last observed state (global axis)
@@ -30,4 +30,4 @@ class TrackStore {
   std::map<std::string, Track> tracks_;
 };
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,8 +1,8 @@
-#include "sim/prediction.h"
+#include "control/prediction.h"
 
 #include <algorithm>
 
-namespace overtake::sim {
+namespace overtake::control {
 
 double RegressionSlope(const std::vector<double>& y) {
   const int n = static_cast<int>(y.size());
@@ -37,4 +37,4 @@ std::vector<double> PredictPositions(double s0, double sign, const std::vector<d
   return s;
 }
 
-}  // namespace overtake::sim
+}  // namespace overtake::control

@@ -1,0 +1,39 @@
+#include "control/settings.h"
+
+namespace overtake::control {
+namespace {
+
+bool Fail(std::string* why, const std::string& message) {
+  if (why) *why = message;
+  return false;
+}
+
+}  // namespace
+
+bool CavSettings::IsValid(std::string* why) const {
+  if (!(sensor_range > 0)) return Fail(why, "cav.sensor_range: must be > 0");
+  if (!(half_width > 0)) return Fail(why, "cav.half_width: must be > 0");
+  if (max_observed < 1) return Fail(why, "cav.max_observed: must be >= 1");
+  if (!(comm_range >= 0)) return Fail(why, "cav.comm_range: must be >= 0");
+  if (!(v2v_delay >= 0)) return Fail(why, "cav.v2v_delay: must be >= 0");
+  if (!(v2v_loss >= 0 && v2v_loss <= 1)) return Fail(why, "cav.v2v_loss: must be in [0, 1]");
+  if (memory < 1) return Fail(why, "cav.memory: must be >= 1");
+  if (accel_horizon < 0) return Fail(why, "cav.accel_horizon: must be >= 0");
+  if (!(length > 0)) return Fail(why, "cav.length: must be > 0");
+  return true;
+}
+
+bool ControlSettings::IsValid(std::string* why) const {
+  if (horizon < 1) return Fail(why, "control.horizon: must be >= 1");
+  if (!(period > 0)) return Fail(why, "control.period: must be > 0");
+  if (!(limits.v_max > 0)) return Fail(why, "control.v_max: must be > 0");
+  if (!(limits.a_max > 0)) return Fail(why, "control.a_max: must be > 0");
+  if (!(limits.a_min < 0)) return Fail(why, "control.a_min: must be < 0");
+  if (!(time_limit_ms > 0)) return Fail(why, "control.time_limit_ms: must be > 0");
+  if (!(fallback_margin_scale >= 0 && fallback_margin_scale <= 1))
+    return Fail(why, "control.fallback_margin_scale: must be in [0, 1]");
+  if (!(fallback_decel > 0)) return Fail(why, "control.fallback_decel: must be > 0");
+  return true;
+}
+
+}  // namespace overtake::control

@@ -1,0 +1,60 @@
+// Settings of the CAV controller stack, as plain structs with in-class defaults (the
+// paper's values where the paper gives one). Reading them from a config is the business of
+// sim/settings.cc: this floor includes neither config/ nor libsumo.
+#pragma once
+
+#include <string>
+
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+// How CAVs drive. The MI-MPC modes differ in what each CAV knows (perception.h): its own
+// sensors, plus V2V, or everything. The baselines have no MI-MPC: CAVs are plain SUMO
+// vehicles (CAV limits, Krauss with sigma 0) that overtake with LC2013's opposite-lane
+// logic on perfect information (kSumoLc2013) or never leave their lane (kNoOvertake).
+enum class Mode { kSingle, kCooperative, kGlobal, kSumoLc2013, kNoOvertake };
+
+// True for the modes in which the MI-MPC controller drives the CAVs.
+inline bool IsMpcMode(Mode mode) { return mode == Mode::kSingle || mode == Mode::kCooperative || mode == Mode::kGlobal; }
+
+struct CavSettings {
+  Mode mode = Mode::kCooperative;    // single | cooperative | global | sumo-lc2013 | no-overtake
+  double sensor_range = 150.0;       // L_s, m (paper: 150)
+  double half_width = 0.9;           // L_c, half a vehicle width, m
+  int max_observed = 5;              // at most this many vehicles sensed (paper: five)
+  bool sense_adjacent_follower = true;  // also sense the nearest vehicle behind in the other lane
+  double comm_range = 300.0;         // V2V range, m (the paper gives none)
+  double v2v_delay = 0.0;            // message age, s (rounded to controller periods)
+  double v2v_loss = 0.0;             // probability that a message is lost, 0..1
+  int memory = 4;                    // velocity memory: samples (one per Ts) for the slope
+  int accel_horizon = 4;             // H_a: steps the slope is projected, then held
+  double length = 5.0;               // CAV length, m
+  double track_timeout = 2.0;        // an occluded track is kept (dead reckoning) this long, s
+
+  // Names the first bad field ("cav.<field>: ...") in `why`.
+  bool IsValid(std::string* why) const;
+};
+
+struct ControlSettings {
+  int horizon = 20;                  // H (paper: 10 s at 0.5 s)
+  double period = 0.5;               // Ts, s (paper: 500 ms)
+  formulation::Limits limits;        // v̄ 20, A_max 4, A_min -9 (paper)
+  formulation::Weights weights;      // γ1 1, γ2 2, γ3 0.5
+  formulation::Margins margins;      // 10, 5, 5, 10 (paper)
+  // Per-solve wall-time limit, ms (inside the 500 ms budget). The backend's own
+  // solver.<backend>.time_limit_ms also applies: the smaller of the two wins.
+  double time_limit_ms = 400.0;
+  double fallback_margin_scale = 0.5;  // fallback stage 1: re-solve with margins times this (0: skip)
+  double fallback_decel = 4.0;       // fallback braking rate, m/s² (> 0)
+  double fallback_return_gap = 2.0;  // fallback returns to the own lane with this gap free, m
+  bool cautious_leaders = true;      // own-lane leaders are not predicted to accelerate
+  bool halted_leader_block = true;   // no oncoming lane behind a halted own-lane leader (SUMO refuses the change)
+  bool road_end_wall = true;         // the oncoming lane ends at the road end (a virtual obstacle)
+  bool warm_start = true;            // previous plan shifted one step as warm start
+
+  // Names the first bad field ("control.<field>: ...") in `why`.
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace overtake::control

@@ -1,0 +1,149 @@
+#include "sim/closed_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "control/instance_builder.h"
+#include "control/selection.h"
+
+namespace overtake::sim {
+
+ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solvers::Backend> backend,
+                       SumoWorld& world, RunOutputs& outputs, bool progress)
+    : settings_(settings),
+      backend_name_(backend->name()),
+      world_(world),
+      outputs_(outputs),
+      progress_(progress),
+      period_steps_(static_cast<int>(std::lround(settings.control.period / settings.run.step))),
+      total_steps_(std::lround(settings.run.duration / settings.run.step)),
+      trajectory_every_(settings.run.trajectory_interval > 0
+                            ? std::max(1L, std::lround(settings.run.trajectory_interval / settings.run.step))
+                            : 0),
+      demand_(settings.traffic, settings.run.step, settings.run.seed),
+      perception_(settings.cav, settings.road.length, settings.road.lane_width, settings.control.period,
+                  settings.run.seed ^ 0x9E3779B97F4A7C15ULL),
+      controller_(std::move(backend), settings.control),
+      events_(settings.road.length),
+      metrics_(settings.run.warmup, settings.run.duration, settings.run.step) {}
+
+void ClosedLoop::Run() {
+  wall_start_ = last_progress_ = std::chrono::steady_clock::now();
+  for (const Insertion& in : ParseScenario(settings_.traffic.scenario)) world_.Insert(in);
+  scene_ = world_.ReadScene();
+  for (long k = 0; k < total_steps_; ++k) {
+    if (k % period_steps_ == 0 && control::IsMpcMode(settings_.cav.mode)) ControlPeriod(k * settings_.run.step);
+    Step(k);
+  }
+  events_.Finish(settings_.run.duration);
+  for (const Attempt& a : events_.TakeClosed()) outputs_.Attempt(a, metrics_.Measuring(a.start));
+}
+
+void ClosedLoop::ControlPeriod(double time) {
+  perception_.Sense(time, scene_);  // sense, and in cooperative mode share over V2V
+  intents_.clear();
+  for (int index : control::DecisionOrder(scene_, settings_.road.length)) {
+    const control::VehicleState& cav = scene_[index];
+    const formulation::Instance instance = Predict(cav, time);
+    const control::Decision decision = controller_.Decide(cav.id, instance);
+    metrics_.OnSolve(backend_name_, decision.solution.solve_time_ms, decision.fallback, metrics_.Measuring(time));
+    if (decision.relaxed_solution) metrics_.OnSolveTime(backend_name_, decision.relaxed_solution->solve_time_ms);
+    outputs_.Solve(time, cav, backend_name_, instance, decision);
+    Actuate(cav, decision);
+  }
+}
+
+formulation::Instance ClosedLoop::Predict(const control::VehicleState& cav, double time) {
+  const control::Frame frame{cav.dir, settings_.road.length};
+  std::vector<control::Track> known = perception_.Known(cav, time);
+  control::ApplyIntents(known, intents_);
+  const std::vector<control::Selected> selected = control::SelectVehicles(frame, frame.S(cav.x), known);
+  return control::BuildInstance(cav, frame, selected, settings_.control, settings_.cav.accel_horizon);
+}
+
+void ClosedLoop::Actuate(const control::VehicleState& cav, const control::Decision& d) {
+  const control::Frame frame{cav.dir, settings_.road.length};
+  const control::ControlSettings& ctl = settings_.control;
+  if (controlled_.insert(cav.id).second) world_.TakeControl(cav.id);
+  const int lane = frame.Lane(cav);
+  if (pending_out_.erase(cav.id) && lane == formulation::kOwnLane) ++lane_changes_refused_;
+  if (d.target_lane != lane) {
+    intents_[cav.id] = !cav.opposite;
+    if (d.target_lane == formulation::kOncomingLane) {
+      // SUMO drops the change unless duration * vmax fits in the road left.
+      const double left = std::max(0.0, settings_.road.length - frame.S(cav.x));
+      world_.ChangeToOpposite(cav.id, std::clamp(0.5 * left / ctl.limits.v_max, 0.1, ctl.period));
+      pending_out_.insert(cav.id);
+    } else {
+      world_.ChangeToOwn(cav.id);
+    }
+  } else if (lane == formulation::kOncomingLane) {
+    // Staying in the oncoming lane: an explicit request to stay until the next decision,
+    // so that SUMO does not run its own opposite-overtaking evaluation on the CAV (in
+    // SUMO 1.15 it can produce NaN and abort; docs/decisions/sim.md, "Holding the oncoming lane").
+    world_.HoldOpposite(cav.id, ctl.period + settings_.run.step);
+  }
+  ramps_[cav.id] = SpeedRamp{cav.speed, d.target_speed, 0, period_steps_};
+}
+
+void ClosedLoop::Step(long k) {
+  for (auto& [id, ramp] : ramps_) world_.SetSpeed(id, ramp.Next());
+  for (const Insertion& in : demand_.Step()) world_.Insert(in);
+  world_.Step();
+  const double now = (k + 1) * settings_.run.step;
+  previous_ = std::move(scene_);
+  scene_ = world_.ReadScene();
+  Record(k, now);
+  ReportProgress(k, now);
+}
+
+void ClosedLoop::Record(long k, double now) {
+  for (const SumoCollision& c : world_.Collisions()) {
+    Collision col;
+    col.time = now;
+    col.a = std::min(c.collider, c.victim);
+    col.b = std::max(c.collider, c.victim);
+    col.a_cav = world_.IsCav(col.a) || col.a.rfind("cav.", 0) == 0;
+    col.b_cav = world_.IsCav(col.b) || col.b.rfind("cav.", 0) == 0;
+    col.source = "sumo";
+    col.type = c.type;
+    collisions_.Add(col);
+  }
+  for (Collision& c : GeometricCollisions(now, previous_, scene_)) collisions_.Add(std::move(c));
+  metrics_.OnTeleports(world_.StartingTeleports());
+  for (const auto& [id, dir] : world_.Arrived()) metrics_.OnArrived(now, dir);
+  std::set<std::string> on_road;
+  for (const control::VehicleState& v : scene_) on_road.insert(v.id);
+  for (auto it = ramps_.begin(); it != ramps_.end();) {
+    if (on_road.count(it->first)) {
+      ++it;
+      continue;
+    }
+    controller_.Forget(it->first);
+    perception_.Forget(it->first);
+    it = ramps_.erase(it);
+  }
+  events_.Update(now, scene_);
+  for (const Attempt& a : events_.TakeClosed()) outputs_.Attempt(a, metrics_.Measuring(a.start));
+  metrics_.OnStep(now, scene_);
+  if (trajectory_every_ > 0 && (k + 1) % trajectory_every_ == 0) outputs_.Trajectories(now, scene_);
+}
+
+void ClosedLoop::ReportProgress(long k, double now) {
+  if (!progress_ || settings_.run.progress_interval <= 0) return;
+  const auto wall_now = std::chrono::steady_clock::now();
+  const bool last = k + 1 == total_steps_;
+  if (std::chrono::duration<double>(wall_now - last_progress_).count() < settings_.run.progress_interval && !last)
+    return;
+  last_progress_ = wall_now;
+  const double wall = std::chrono::duration<double>(wall_now - wall_start_).count();
+  std::cerr << "\rsimulate: t = " << std::fixed << std::setprecision(1) << now << " / " << settings_.run.duration
+            << " s, real-time factor " << std::setprecision(2) << (wall > 0 ? now / wall : 0.0) << "x, vehicles "
+            << scene_.size() << ", attempts " << events_.attempts().size() << ", collisions "
+            << collisions_.all().size() << std::flush;
+  if (last) std::cerr << "\n";
+}
+
+}  // namespace overtake::sim

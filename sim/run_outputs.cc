@@ -1,0 +1,67 @@
+#include "sim/run_outputs.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "formulation/instance_io.h"
+#include "sim/choices.h"
+
+namespace overtake::sim {
+namespace {
+
+std::string DirName(int dir) { return dir == control::kForward ? "ab" : "ba"; }
+
+}  // namespace
+
+RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every,
+                       double road_length)
+    : events_(out / "events.csv", {"cav", "direction", "start_s", "end_s", "duration_s", "start_pos_m", "end_pos_m",
+                                   "outcome", "success", "ahead_at_start", "passed", "min_gap_oncoming_m", "measured"}),
+      solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
+                                   "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
+                                   "vehicles"}),
+      trajectories_(out / "trajectories.csv",
+                    {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
+      dump_dir_(std::move(dump_dir)),
+      dump_every_(dump_every),
+      road_length_(road_length) {
+  if (!dump_dir_.empty()) std::filesystem::create_directories(dump_dir_);
+}
+
+void RunOutputs::Attempt(const sim::Attempt& a, bool measured) {
+  events_.Row({a.cav, DirName(a.dir), Num(a.start), Num(a.end), Num(a.end - a.start), Num(a.start_s), Num(a.end_s),
+               a.outcome, a.success ? "1" : "0", std::to_string(a.ahead_at_start.size()), std::to_string(a.passed),
+               Num(a.min_gap_oncoming), measured ? "1" : "0"});
+}
+
+void RunOutputs::Solve(double time, const control::VehicleState& cav, const std::string& backend,
+                       const formulation::Instance& instance, const control::Decision& d) {
+  const std::optional<solvers::Solution>& relaxed = d.relaxed_solution;
+  solves_.Row({Num(time), cav.id, backend, std::string(solvers::ToString(d.solution.status)),
+               Num(d.solution.solve_time_ms), std::to_string(d.solution.nodes), Num(d.solution.objective),
+               std::to_string(static_cast<int>(d.fallback)),
+               relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? Num(relaxed->solve_time_ms) : "",
+               std::to_string(instance.ego.lane), std::to_string(d.target_lane), Num(cav.speed), Num(d.target_speed),
+               std::to_string(instance.vehicles.size())});
+  if (!dump_dir_.empty() && solve_count_ % dump_every_ == 0) {
+    std::ostringstream name;
+    name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav.id << ".json";
+    AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
+  }
+  ++solve_count_;
+}
+
+void RunOutputs::Trajectories(double time, const control::Scene& scene) {
+  for (const control::VehicleState& v : scene)
+    trajectories_.Row({Num(time), v.id, v.cav ? "cav" : "hdv", DirName(v.dir),
+                       Num(control::Frame{v.dir, road_length_}.S(v.x)), v.opposite ? "1" : "0", Num(v.speed)});
+}
+
+void RunOutputs::Commit() {
+  events_.Commit();
+  solves_.Commit();
+  trajectories_.Commit();
+}
+
+}  // namespace overtake::sim

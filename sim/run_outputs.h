@@ -1,0 +1,37 @@
+// The streamed files of one run (events.csv, solves.csv, trajectories.csv, dumped
+// instances): one method per kind of row, so that the closed loop never formats a cell.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "control/controller.h"
+#include "control/scene.h"
+#include "formulation/instance.h"
+#include "sim/events.h"
+#include "sim/outputs.h"
+
+namespace overtake::sim {
+
+class RunOutputs {
+ public:
+  // Opens the CSV files in `out`; instances go to `dump_dir` every `dump_every`-th solve ("" = none).
+  RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every, double road_length);
+
+  void Attempt(const sim::Attempt& attempt, bool measured);
+  // One controller decision of `cav` at `time` on `instance`, with the backend's name.
+  void Solve(double time, const control::VehicleState& cav, const std::string& backend,
+             const formulation::Instance& instance, const control::Decision& decision);
+  void Trajectories(double time, const control::Scene& scene);
+  // Renames every CSV file into place (until then they are `*.tmp.<pid>`).
+  void Commit();
+
+ private:
+  CsvFile events_, solves_, trajectories_;
+  std::filesystem::path dump_dir_;
+  int dump_every_;
+  long solve_count_ = 0;
+  double road_length_;
+};
+
+}  // namespace overtake::sim

@@ -1,0 +1,4 @@
+# Unit tests of the controller stack (no SUMO): sensing, V2V, prediction, selection,
+# instance building, the controller and its fallbacks.
+overtake_add_test(control_perception_test SOURCES perception_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
+overtake_add_test(control_controller_test SOURCES controller_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
