@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/candidate_problems.h"
+
 namespace overtake::control {
 
 Decision FallbackDecision(const formulation::Instance& in, const ControlSettings& settings) {
@@ -56,7 +58,7 @@ formulation::Plan ShiftPlan(const formulation::Plan& plan) {
 Controller::Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings)
     : backend_(std::move(backend)), settings_(settings) {}
 
-Decision Controller::Decide(const std::string& cav, const formulation::Instance& instance) {
+solvers::Solution Controller::Solve(const std::string& cav, const formulation::Instance& instance) {
   solvers::SolveOptions options;
   options.time_limit_ms = settings_.time_limit_ms;
   formulation::Plan warm;
@@ -65,15 +67,35 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
     warm = ShiftPlan(it->second);
     options.warm_start = &warm;
   }
-  solvers::Solution solution = backend_->Solve(instance, options);
+  return backend_->Solve(instance, options);
+}
+
+Decision Controller::Apply(const std::string& cav, solvers::Solution solution, PlanKind kind) {
   Decision d;
-  if (solvers::HasPlan(solution.status) && !solution.plan.u.empty()) {
-    d.target_speed = solution.plan.u.front();
-    d.target_lane = solution.plan.lane.front();
-    previous_[cav] = solution.plan;
-    d.solution = std::move(solution);
-    return d;
-  }
+  d.target_speed = solution.plan.u.front();
+  d.target_lane = solution.plan.lane.front();
+  d.plan = kind;
+  previous_[cav] = solution.plan;
+  d.solution = std::move(solution);
+  return d;
+}
+
+namespace {
+
+bool Planned(const solvers::Solution& s) { return solvers::HasPlan(s.status) && !s.plan.u.empty(); }
+
+}  // namespace
+
+Decision Controller::Decide(const std::string& cav, const formulation::Instance& instance) {
+  solvers::Solution solution = Solve(cav, instance);
+  if (Planned(solution)) return Apply(cav, std::move(solution), PlanKind::kPaper);
+  return Fallback(cav, instance, std::move(solution));
+}
+
+Decision Controller::Fallback(const std::string& cav, const formulation::Instance& instance,
+                              solvers::Solution failed) {
+  previous_.erase(cav);
+  Decision d;
   // Fallback stage 1: the same problem with every margin scaled by fallback_margin_scale.
   if (settings_.fallback_margin_scale > 0) {
     formulation::Instance relaxed = instance;
@@ -84,25 +106,63 @@ Decision Controller::Decide(const std::string& cav, const formulation::Instance&
     solvers::SolveOptions cold;
     cold.time_limit_ms = settings_.time_limit_ms;
     solvers::Solution second = backend_->Solve(relaxed, cold);
-    d.relaxed_solution = second;
-    if (solvers::HasPlan(second.status) && !second.plan.u.empty()) {
+    if (Planned(second)) {
       d.fallback = FallbackKind::kRelaxed;
       d.target_lane = second.plan.lane.front();
       // Staying in the own lane, the relaxed plan must not close in further: u(1) <= v0.
       d.target_speed = instance.ego.lane == formulation::kOwnLane && d.target_lane == formulation::kOwnLane
                            ? std::min(second.plan.u.front(), instance.ego.v)
                            : second.plan.u.front();
-      previous_.erase(cav);
-      d.solution = std::move(solution);
+      d.relaxed_solution = std::move(second);
+      d.solution = std::move(failed);
       return d;
     }
+    d.relaxed_solution = std::move(second);
   }
   // Fallback stage 2: the braking rule.
   Decision f = FallbackDecision(instance, settings_);
   f.relaxed_solution = std::move(d.relaxed_solution);
-  f.solution = std::move(solution);
-  previous_.erase(cav);
+  f.solution = std::move(failed);
   return f;
+}
+
+Decision Controller::Decide(const std::string& cav, const Situation& situation) {
+  if (settings_.profile == Profile::kPaper) return Decide(cav, situation.instance);
+  Decision d = DecideSafe(cav, situation);
+  d.shield = ApplySafetyShield(situation, settings_, d.target_speed, d.target_lane);
+  return d;
+}
+
+Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
+  std::vector<double> times;
+  auto solve = [&](const formulation::Instance& instance) {
+    solvers::Solution solution = Solve(cav, instance);
+    times.push_back(solution.solve_time_ms);
+    return solution;
+  };
+  std::optional<solvers::Solution> chosen;
+  PlanKind kind = PlanKind::kNone;
+  if (s.instance.ego.lane == formulation::kOwnLane) {
+    const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_);
+    solvers::Solution stay = solve(problems.stay);
+    if (problems.pass) {
+      solvers::Solution pass = solve(*problems.pass);
+      if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
+        chosen = std::move(pass), kind = PlanKind::kPass;
+    }
+    if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
+  } else {
+    solvers::Solution committed = solve(CommittedProblem(s.instance));
+    if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
+  }
+  solvers::Solution paper;
+  if (!chosen) {
+    paper = solve(s.instance);
+    if (Planned(paper)) chosen = std::move(paper), kind = PlanKind::kPaper;
+  }
+  Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, s.instance, std::move(paper));
+  d.candidate_solve_ms = std::move(times);
+  return d;
 }
 
 }  // namespace overtake::control

@@ -3,13 +3,16 @@
 #pragma once
 
 #include <map>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "control/safety_shield.h"
+#include "control/settings.h"
+#include "control/situation.h"
 #include "formulation/instance.h"
 #include "formulation/plan.h"
-#include "control/settings.h"
 #include "solvers/backend.h"
 #include "solvers/solution.h"
 
@@ -18,12 +21,20 @@ namespace overtake::control {
 // Who decided a period when the backend returned no plan (names in sim/choices.h).
 enum class FallbackKind { kNone, kRelaxed, kBrake };
 
+// Which problem's optimum was applied (candidate_problems.h; kPaper: the paper's instance).
+enum class PlanKind { kNone, kPaper, kStay, kPass, kCommitted };
+
 struct Decision {
   double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
   int target_lane = 0;        // lane for the period (D(1)), in the CAV's frame
-  FallbackKind fallback = FallbackKind::kNone;  // kNone: the backend's plan
-  solvers::Solution solution;           // the solve of the instance itself
+  FallbackKind fallback = FallbackKind::kNone;  // kNone: a backend's plan
+  PlanKind plan = PlanKind::kNone;              // the problem whose plan was applied
+  solvers::Solution solution;                   // the solve of the problem applied (or of the paper's instance)
   std::optional<solvers::Solution> relaxed_solution;  // the fallback's re-solve, when run
+  // Safe profile: the time of every candidate solve of the period, in order (the applied
+  // one among them); empty for the paper's profile, whose only solve is `solution`.
+  std::vector<double> candidate_solve_ms;
+  ShieldOutcome shield;         // what the safety shield changed (safe profile)
 };
 
 // When a solve returns no plan, the fallback runs in two stages:
@@ -47,8 +58,12 @@ class Controller {
  public:
   Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings);
 
-  // Solves the CAV's instance (time limit, warm start) and returns u(1), D(1); on no plan,
-  // the two-stage fallback (and the CAV's previous plan is dropped).
+  // The decision of settings.profile: kPaper solves the paper's instance (as Decide below);
+  // kSafe solves the candidate problems of the CAV's lane, applies the best plan, falls back
+  // on the paper's instance and the fallbacks, and passes the result through the shield.
+  Decision Decide(const std::string& cav, const Situation& situation);
+  // The paper's controller: solves the CAV's instance (time limit, warm start) and returns
+  // u(1), D(1); on no plan, the two-stage fallback (and the CAV's previous plan is dropped).
   Decision Decide(const std::string& cav, const formulation::Instance& instance);
   // Forgets a CAV that left the road.
   void Forget(const std::string& cav) { previous_.erase(cav); }
@@ -56,6 +71,14 @@ class Controller {
   std::string_view backend_name() const { return backend_->name(); }
 
  private:
+  // Solves `instance` warm-started from the CAV's shifted previous plan when it fits.
+  solvers::Solution Solve(const std::string& cav, const formulation::Instance& instance);
+  // The decision of a solution with a plan; remembers the plan for the next warm start.
+  Decision Apply(const std::string& cav, solvers::Solution solution, PlanKind kind);
+  // The two-stage fallback on `instance` after `failed` had no plan.
+  Decision Fallback(const std::string& cav, const formulation::Instance& instance, solvers::Solution failed);
+  Decision DecideSafe(const std::string& cav, const Situation& situation);
+
   std::unique_ptr<solvers::Backend> backend_;
   ControlSettings settings_;
   std::map<std::string, formulation::Plan> previous_;

@@ -33,6 +33,14 @@ bool ControlSettings::IsValid(std::string* why) const {
   if (!(fallback_margin_scale >= 0 && fallback_margin_scale <= 1))
     return Fail(why, "control.fallback_margin_scale: must be in [0, 1]");
   if (!(fallback_decel > 0)) return Fail(why, "control.fallback_decel: must be > 0");
+  if (!(stay_decel > 0 && stay_decel <= -limits.a_min))
+    return Fail(why, "control.stay_decel: must be in (0, -control.a_min]");
+  if (!(pass_gain >= 0)) return Fail(why, "control.pass_gain: must be >= 0");
+  if (!(emergency_head_on_s >= 0)) return Fail(why, "control.emergency_head_on_s: must be >= 0");
+  if (!(safety.ego_brake > 0 && safety.leader_brake > 0 && safety.follower_decel > 0))
+    return Fail(why, "control.safety: ego_brake, leader_brake and follower_decel must be > 0");
+  if (!(safety.min_gap >= 0 && safety.follower_tau >= 0 && safety.sim_step > 0))
+    return Fail(why, "control.safety: min_gap and follower_tau must be >= 0, sim_step > 0");
   return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "control/safe_distance.h"
 #include "formulation/instance.h"
 
 namespace overtake::control {
@@ -36,7 +37,12 @@ struct CavSettings {
   bool IsValid(std::string* why) const;
 };
 
+// The controller: the paper's (one MI-MPC solve, relaxed and braking fallbacks), or the safe
+// profile (stay and pass problems with commitment, and the safety shield; docs/decisions/sim.md).
+enum class Profile { kSafe, kPaper };
+
 struct ControlSettings {
+  Profile profile = Profile::kSafe;  // safe | paper
   int horizon = 20;                  // H (paper: 10 s at 0.5 s)
   double period = 0.5;               // Ts, s (paper: 500 ms)
   formulation::Limits limits;        // v̄ 20, A_max 4, A_min -9 (paper)
@@ -52,6 +58,11 @@ struct ControlSettings {
   bool halted_leader_block = true;   // no oncoming lane behind a halted own-lane leader (SUMO refuses the change)
   bool road_end_wall = true;         // the oncoming lane ends at the road end (a virtual obstacle)
   bool warm_start = true;            // previous plan shifted one step as warm start
+  // Safe profile only:
+  double stay_decel = 4.5;           // the stay-and-brake plan the own lane always holds, m/s²
+  double pass_gain = 1.0;            // a pass is started only when its optimum beats staying by this much
+  double emergency_head_on_s = 2.0;  // shield: head-on time below which a return takes any free gap, s
+  SafetyModel safety;                // shield: braking of the CAV and of others, human followers
 
   // Names the first bad field ("control.<field>: ...") in `why`.
   bool IsValid(std::string* why) const;

@@ -30,4 +30,23 @@ struct ChoiceNames<control::FallbackKind> {
   }};
 };
 
+template <>
+struct ChoiceNames<control::PlanKind> {
+  static constexpr std::array<ChoiceOption<control::PlanKind>, 5> options{{
+      {control::PlanKind::kNone, "fallback", "no plan: a fallback decided"},
+      {control::PlanKind::kPaper, "paper", "the paper's instance"},
+      {control::PlanKind::kStay, "stay", "the stay problem (oncoming lane closed, own lane always feasible)"},
+      {control::PlanKind::kPass, "pass", "the pass problem (back in the own lane, ahead of the leader, by H)"},
+      {control::PlanKind::kCommitted, "committed", "in the oncoming lane: back in the own lane by H"},
+  }};
+};
+
+template <>
+struct ChoiceNames<control::Profile> {
+  static constexpr std::array<ChoiceOption<control::Profile>, 2> options{{
+      {control::Profile::kSafe, "safe", "stay and pass problems with commitment, and the safety shield"},
+      {control::Profile::kPaper, "paper", "the paper's controller: one MI-MPC solve, relaxed and braking fallbacks"},
+  }};
+};
+
 }  // namespace overtake::config

@@ -46,21 +46,23 @@ void ClosedLoop::ControlPeriod(double time) {
   intents_.clear();
   for (int index : control::DecisionOrder(scene_, settings_.road.length)) {
     const control::VehicleState& cav = scene_[index];
-    const formulation::Instance instance = Predict(cav, time);
-    const control::Decision decision = controller_.Decide(cav.id, instance);
-    metrics_.OnSolve(backend_name_, decision.solution.solve_time_ms, decision.fallback, metrics_.Measuring(time));
-    if (decision.relaxed_solution) metrics_.OnSolveTime(backend_name_, decision.relaxed_solution->solve_time_ms);
-    outputs_.Solve(time, cav, backend_name_, instance, decision);
+    const control::Situation situation = Predict(cav, time);
+    const control::Decision decision = controller_.Decide(cav.id, situation);
+    metrics_.OnDecision(backend_name_, decision, metrics_.Measuring(time));
+    outputs_.Solve(time, cav, backend_name_, situation.instance, decision);
     Actuate(cav, decision);
   }
 }
 
-formulation::Instance ClosedLoop::Predict(const control::VehicleState& cav, double time) {
-  const control::Frame frame{cav.dir, settings_.road.length};
+control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double time) {
+  control::Situation s;
+  s.ego = cav;
+  s.frame = control::Frame{cav.dir, settings_.road.length};
   std::vector<control::Track> known = perception_.Known(cav, time);
   control::ApplyIntents(known, intents_);
-  const std::vector<control::Selected> selected = control::SelectVehicles(frame, frame.S(cav.x), known);
-  return control::BuildInstance(cav, frame, selected, settings_.control, settings_.cav.accel_horizon);
+  s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known);
+  s.instance = control::BuildInstance(cav, s.frame, s.selected, settings_.control, settings_.cav.accel_horizon);
+  return s;
 }
 
 void ClosedLoop::Actuate(const control::VehicleState& cav, const control::Decision& d) {

@@ -52,7 +52,7 @@ class ClosedLoop {
   void ControlPeriod(double time);
   // The MI-MPC instance of `cav`: its known tracks (with this period's lane-change intents
   // of the CAVs that decided before it), the selected vehicles and their predictions.
-  formulation::Instance Predict(const control::VehicleState& cav, double time);
+  control::Situation Predict(const control::VehicleState& cav, double time);
   // Speed ramp and lane command of one decision; counts lane changes SUMO refused.
   void Actuate(const control::VehicleState& cav, const control::Decision& decision);
   // Every SUMO step: ramps, demand, SUMO, then Record.

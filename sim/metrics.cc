@@ -44,11 +44,23 @@ void Metrics::OnArrived(double time, int dir) {
   if (Measuring(time)) ++arrived_[dir];
 }
 
-void Metrics::OnSolve(const std::string& backend, double ms, control::FallbackKind fallback, bool measured) {
-  solve_ms_[backend].push_back(ms);
+void Metrics::OnDecision(const std::string& backend, const control::Decision& d, bool measured) {
+  std::vector<double>& ms = solve_ms_[backend];
+  if (d.candidate_solve_ms.empty()) ms.push_back(d.solution.solve_time_ms);
+  ms.insert(ms.end(), d.candidate_solve_ms.begin(), d.candidate_solve_ms.end());
+  double period = d.candidate_solve_ms.empty() ? d.solution.solve_time_ms : 0.0;
+  for (double x : d.candidate_solve_ms) period += x;
+  if (d.relaxed_solution) {
+    ms.push_back(d.relaxed_solution->solve_time_ms);
+    period += d.relaxed_solution->solve_time_ms;
+  }
+  period_ms_.push_back(period);
   ++solves_;
-  ++fallback_kinds_[fallback];
-  if (fallback != control::FallbackKind::kNone) {
+  ++fallback_kinds_[d.fallback];
+  ++plan_kinds_[d.plan];
+  speed_caps_ += d.shield.speed_capped;
+  changes_vetoed_ += d.shield.change_vetoed;
+  if (d.fallback != control::FallbackKind::kNone) {
     ++fallbacks_;
     if (measured) ++fallbacks_measured_;
   }
@@ -114,6 +126,16 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
     auto it = fallback_kinds_.find(kind);
     j["fallbacks_by_kind"][std::string(config::ToString(kind))] = it == fallback_kinds_.end() ? 0 : it->second;
   }
+  const bool safe_profile = plan_kinds_.count(control::PlanKind::kStay) || plan_kinds_.count(control::PlanKind::kPass) ||
+                            plan_kinds_.count(control::PlanKind::kCommitted);
+  if (safe_profile) {
+    // The safe profile's bookkeeping (absent for the paper's profile, whose metrics stay as they were).
+    nlohmann::json plans = nlohmann::json::object();
+    for (const auto& [kind, count] : plan_kinds_) plans[std::string(config::ToString(kind))] = count;
+    j["decisions_by_plan"] = plans;
+    j["shield_speed_caps"] = speed_caps_;
+    j["shield_changes_vetoed"] = changes_vetoed_;
+  }
   return j;
 }
 
@@ -128,6 +150,9 @@ nlohmann::json Metrics::TimingJson(double wall_s, double simulated_s) const {
     per[backend] = {{"count", s.count}, {"mean", s.mean}, {"std", s.std}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}};
   }
   j["solve_ms"] = per;
+  const SampleStats p = ComputeStats(period_ms_);
+  // Every solve of one period together (the safe profile solves up to three problems).
+  j["period_solve_ms"] = {{"count", p.count}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"max", p.max}};
   return j;
 }
 

@@ -31,10 +31,9 @@ class Metrics {
   void OnStep(double time, const control::Scene& scene);
   void OnArrived(double time, int dir);
   void OnTeleports(int count) { teleports_ += count; }
-  // One MPC solve and who decided the period.
-  void OnSolve(const std::string& backend, double ms, control::FallbackKind fallback, bool measured);
-  // A further solve (the fallback's re-solve): its time only.
-  void OnSolveTime(const std::string& backend, double ms) { solve_ms_[backend].push_back(ms); }
+  // One controller decision: its solve times (the applied solve, the further candidate
+  // solves and the fallback's re-solve), who decided, which problem, what the shield changed.
+  void OnDecision(const std::string& backend, const control::Decision& decision, bool measured);
 
   // metrics.json: attempts (started in the measured window), success ratio, collisions
   // (whole run), speeds, throughput, teleports and fallbacks (whole run).
@@ -50,6 +49,9 @@ class Metrics {
   int arrived_[2] = {0, 0};
   int teleports_ = 0, fallbacks_ = 0, fallbacks_measured_ = 0, solves_ = 0;
   std::map<control::FallbackKind, int> fallback_kinds_;
+  std::map<control::PlanKind, long> plan_kinds_;
+  long speed_caps_ = 0, changes_vetoed_ = 0;
+  std::vector<double> period_ms_;  // every solve of a period together
   std::map<std::string, std::vector<double>> solve_ms_;
 };
 

@@ -73,6 +73,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
 
   control::ControlSettings& k = s.control;
+  k.profile = config::ReadChoice(c, "control.profile", k.profile);
   k.horizon = c.Integer("control.horizon", k.horizon);
   k.period = c.Number("control.period", k.period);
   k.limits.v_max = c.Number("control.v_max", k.limits.v_max);
@@ -93,6 +94,16 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.cautious_leaders = c.Boolean("control.cautious_leaders", k.cautious_leaders);
   k.halted_leader_block = c.Boolean("control.halted_leader_block", k.halted_leader_block);
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
+  k.stay_decel = c.Number("control.stay_decel", k.stay_decel);
+  k.pass_gain = c.Number("control.pass_gain", k.pass_gain);
+  k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
+  control::SafetyModel& m = k.safety;
+  m.ego_brake = c.Number("control.safety.ego_brake", -k.limits.a_min);
+  m.leader_brake = c.Number("control.safety.leader_brake", m.leader_brake);
+  m.min_gap = c.Number("control.safety.min_gap", m.min_gap);
+  m.follower_tau = c.Number("control.safety.follower_tau", m.follower_tau);
+  m.follower_decel = c.Number("control.safety.follower_decel", m.follower_decel);
+  m.sim_step = s.run.step;
 
   std::string why;
   if (!s.IsValid(&why)) throw config::ConfigError(why);

@@ -1,0 +1,39 @@
+// The problems the safe controller profile solves in one period, each an ordinary instance
+// of the paper's problem with virtual obstacles (virtual_obstacles.h), so that every
+// backend solves each exactly:
+//   in the own lane:
+//     stay: the oncoming lane closed at every step, own-lane margins shrunk to what the
+//           stay-and-brake plan keeps (stay_plan.h): always feasible;
+//     pass: the same own-lane data, back in the own lane at step H (D(H) = 0) and ahead of
+//           the own-lane leader there: the oncoming lane is entered only on a plan that
+//           completes the pass within the horizon (commitment);
+//   in the oncoming lane:
+//     committed: the paper's instance with D(H) = 0: a plan back in the own lane (ahead
+//           or behind) within the horizon; the paper's instance itself if there is none.
+#pragma once
+
+#include <optional>
+
+#include "control/settings.h"
+#include "control/situation.h"
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+inline constexpr const char* kStayWallId = "stay_in_lane";
+inline constexpr const char* kReturnWallId = "back_by_horizon";
+inline constexpr const char* kPassWallId = "ahead_of_leader";
+
+struct OwnLaneProblems {
+  formulation::Instance stay;
+  std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader
+  int shrunk_rows = 0;                         // own-lane rows moved by ShrinkOwnLaneMargins
+};
+
+// For a CAV in its own lane (situation.instance.ego.lane == 0).
+OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSettings& settings);
+
+// For a CAV in the oncoming lane: the instance with D(H) = 0.
+formulation::Instance CommittedProblem(const formulation::Instance& instance);
+
+}  // namespace overtake::control

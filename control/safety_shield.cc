@@ -1,0 +1,75 @@
+#include "control/safety_shield.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace overtake::control {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Bumper gaps from the ego to the nearest vehicles of one lane (its frame), with their speeds.
+struct LaneGaps {
+  double ahead = kInf, ahead_speed = 0;    // same-direction vehicle ahead: its rear - ego front
+  double behind = kInf, behind_speed = 0;  // same-direction vehicle behind: ego rear - its front
+  double head_on = kInf, head_on_speed = 0;  // opposite-direction vehicle ahead: front to front
+};
+
+LaneGaps GapsIn(const Situation& s, int lane) {
+  LaneGaps g;
+  const double ego_s = s.frame.S(s.ego.x);
+  for (const Selected& c : s.selected) {
+    if (c.lane != lane) continue;
+    const VehicleState& v = c.track.state;
+    if (v.dir == s.ego.dir) {
+      const double ahead = c.s0 - v.length - ego_s;
+      const double behind = ego_s - s.ego.length - c.s0;
+      if (c.s0 >= ego_s && ahead < g.ahead) g.ahead = ahead, g.ahead_speed = v.speed;
+      if (c.s0 < ego_s && behind < g.behind) g.behind = behind, g.behind_speed = v.speed;
+    } else if (c.s0 - ego_s >= -s.ego.length && c.s0 - ego_s < g.head_on) {
+      g.head_on = c.s0 - ego_s;
+      g.head_on_speed = v.speed;
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& settings, double& target_speed,
+                                int& target_lane) {
+  ShieldOutcome out;
+  const SafetyModel& m = settings.safety;
+  const double period = settings.period;
+  const double a_min = settings.limits.a_min;
+  const int lane = s.frame.Lane(s.ego);
+  const double v0 = s.ego.speed;
+  if (target_lane != lane) {
+    const LaneGaps target = GapsIn(s, target_lane);
+    bool free = target.ahead >= m.min_gap && target.behind >= m.min_gap;
+    if (target_lane == formulation::kOwnLane) {
+      const LaneGaps here = GapsIn(s, lane);
+      const double closing = v0 + here.head_on_speed;
+      const bool emergency = here.head_on < kInf && here.head_on < closing * settings.emergency_head_on_s;
+      const double speed = std::min(v0, target_speed);
+      const bool comfortable = target.behind >= FollowerComfortGap(target.behind_speed, speed, m);
+      free = free && (comfortable || emergency);
+    }
+    if (!free) {
+      target_lane = lane;
+      out.change_vetoed = true;
+    }
+  }
+  const LaneGaps driven = GapsIn(s, target_lane);
+  if (driven.ahead < kInf) {
+    const double cap = MaxSafeSpeed(driven.ahead, v0, driven.ahead_speed, period, m);
+    const double hardest = std::max(0.0, v0 + a_min * period);
+    if (target_speed > cap + 1e-9) {
+      target_speed = std::max(cap, hardest);
+      out.speed_capped = true;
+    }
+  }
+  return out;
+}
+
+}  // namespace overtake::control

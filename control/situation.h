@@ -1,0 +1,24 @@
+// What the controller knows of one CAV at one period: its measured state, the vehicles
+// selected around it (their current tracks) and the MI-MPC instance built from them.
+#pragma once
+
+#include <vector>
+
+#include "control/scene.h"
+#include "control/selection.h"
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+struct Situation {
+  VehicleState ego;
+  Frame frame;
+  std::vector<Selected> selected;  // in the order of instance.vehicles (the first selected.size() of them)
+  formulation::Instance instance;
+};
+
+// The nearest vehicle ahead of the ego in its own lane that travels in its direction (the one
+// an overtake passes first), or nullptr.
+const Selected* OwnLaneLeader(const Situation& situation);
+
+}  // namespace overtake::control

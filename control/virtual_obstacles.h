@@ -1,0 +1,26 @@
+// Virtual obstacles: vehicles no sensor sees, added to an instance to state a requirement in
+// the problem's own terms. Each is a standing body of length W = kWallLength (longer than
+// any position the ego can reach in a horizon) whose (C3)/(C4) row, |ŝw(j) - s(j)| >= W + m,
+// rules out every reachable position at the steps it is placed at, and nothing at the other
+// steps (there it stands 3 W away). The instance stays an ordinary overtake-miqp/1 instance,
+// so every backend solves it exactly as it solves the paper's.
+#pragma once
+
+#include <string>
+
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+inline constexpr double kWallLength = 10000.0;
+
+// D(j) = 0 for first <= j <= last: an oncoming-lane body centred on the ego's position.
+void CloseOncomingLane(formulation::Instance& instance, int first, int last, const std::string& id);
+
+// At `step`, in the own lane, s(step) >= front: an own-lane body whose forbidden interval
+// (ŝw - W - M0, ŝw + W + M0) ends at `front`, i.e. ŝw = front - W - M0. With the row of a
+// real own-lane vehicle whose reference is `front`, the ego can only be ahead of it at `step`
+// when in its own lane.
+void ForbidOwnLaneBehind(formulation::Instance& instance, int step, double front, const std::string& id);
+
+}  // namespace overtake::control
