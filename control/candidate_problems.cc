@@ -1,11 +1,22 @@
 #include "control/candidate_problems.h"
 
+#include <cmath>
+
+#include "control/coverage.h"
 #include "control/stay_plan.h"
 #include "control/virtual_obstacles.h"
 
 namespace overtake::control {
 
-OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings) {
+void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::Instance& instance) {
+  if (!(s.oncoming_sight < kUnlimitedSight)) return;
+  for (const Selected& c : s.selected)
+    if (c.lane == formulation::kOncomingLane && c.track.state.dir != s.ego.dir && std::abs(c.z - s.oncoming_sight) < 1.0)
+      return;
+  AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, cav.length, kUnseenId);
+}
+
+OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
   OwnLaneProblems out;
   formulation::Instance own = s.instance;
   out.shrunk_rows = ShrinkOwnLaneMargins(own, StayAndBrakePlan(own, settings.stay_decel));
@@ -15,6 +26,7 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
     formulation::Instance pass = own;
     CloseOncomingLane(pass, H, H, kReturnWallId);
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
+    AddUnseenVehicle(s, cav, pass);
     out.pass = std::move(pass);
   }
   out.stay = std::move(own);
@@ -22,8 +34,9 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
   return out;
 }
 
-formulation::Instance CommittedProblem(const formulation::Instance& instance) {
-  formulation::Instance committed = instance;
+formulation::Instance CommittedProblem(const Situation& s, const CavSettings& cav) {
+  formulation::Instance committed = s.instance;
+  AddUnseenVehicle(s, cav, committed);
   CloseOncomingLane(committed, committed.horizon, committed.horizon, kReturnWallId);
   return committed;
 }

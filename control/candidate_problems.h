@@ -7,9 +7,11 @@
 //     pass: the same own-lane data, back in the own lane at step H (D(H) = 0) and ahead of
 //           the own-lane leader there: the oncoming lane is entered only on a plan that
 //           completes the pass within the horizon (commitment);
+//     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
 //   in the oncoming lane:
 //     committed: the paper's instance with D(H) = 0: a plan back in the own lane (ahead
-//           or behind) within the horizon; the paper's instance itself if there is none.
+//           or behind) within the horizon, with the unseen oncoming vehicle; the paper's
+//           instance itself if there is none.
 #pragma once
 
 #include <optional>
@@ -23,6 +25,7 @@ namespace overtake::control {
 inline constexpr const char* kStayWallId = "stay_in_lane";
 inline constexpr const char* kReturnWallId = "back_by_horizon";
 inline constexpr const char* kPassWallId = "ahead_of_leader";
+inline constexpr const char* kUnseenId = "unseen_oncoming";
 
 struct OwnLaneProblems {
   formulation::Instance stay;
@@ -31,9 +34,14 @@ struct OwnLaneProblems {
 };
 
 // For a CAV in its own lane (situation.instance.ego.lane == 0).
-OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSettings& settings);
+OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSettings& settings,
+                                  const CavSettings& cav);
 
 // For a CAV in the oncoming lane: the instance with D(H) = 0.
-formulation::Instance CommittedProblem(const formulation::Instance& instance);
+formulation::Instance CommittedProblem(const Situation& situation, const CavSettings& cav);
+
+// Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
+// unlimited or ends at a known oncoming vehicle (which then is the nearest threat).
+void AddUnseenVehicle(const Situation& situation, const CavSettings& cav, formulation::Instance& instance);
 
 }  // namespace overtake::control

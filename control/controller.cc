@@ -55,8 +55,8 @@ formulation::Plan ShiftPlan(const formulation::Plan& plan) {
   return out;
 }
 
-Controller::Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings)
-    : backend_(std::move(backend)), settings_(settings) {}
+Controller::Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings, CavSettings cav)
+    : backend_(std::move(backend)), settings_(settings), cav_(cav) {}
 
 solvers::Solution Controller::Solve(const std::string& cav, const formulation::Instance& instance) {
   solvers::SolveOptions options;
@@ -143,7 +143,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   std::optional<solvers::Solution> chosen;
   PlanKind kind = PlanKind::kNone;
   if (s.instance.ego.lane == formulation::kOwnLane) {
-    const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_);
+    const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_, cav_);
     solvers::Solution stay = solve(problems.stay);
     if (problems.pass) {
       solvers::Solution pass = solve(*problems.pass);
@@ -152,7 +152,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
-    solvers::Solution committed = solve(CommittedProblem(s.instance));
+    solvers::Solution committed = solve(CommittedProblem(s, cav_));
     if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
   }
   solvers::Solution paper;

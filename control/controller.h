@@ -56,7 +56,8 @@ formulation::Plan ShiftPlan(const formulation::Plan& plan);
 
 class Controller {
  public:
-  Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings);
+  // `cav`: the CAV's length and the speed of unseen vehicles (safe profile).
+  Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings, CavSettings cav = {});
 
   // The decision of settings.profile: kPaper solves the paper's instance (as Decide below);
   // kSafe solves the candidate problems of the CAV's lane, applies the best plan, falls back
@@ -81,6 +82,7 @@ class Controller {
 
   std::unique_ptr<solvers::Backend> backend_;
   ControlSettings settings_;
+  CavSettings cav_;
   std::map<std::string, formulation::Plan> previous_;
 };
 

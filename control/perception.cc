@@ -59,6 +59,7 @@ void Perception::Sense(double time, const Scene& scene) {
     TrackStore& store = stores_[cav.id];
     for (int i : ObservedSet(cav, scene, sensor_, road_length_)) store.Observe(time, scene[i], memory);
     store.Expire(time, settings_.track_timeout);
+    coverage_[cav.id] = SensorCoverage(cav, scene, sensor_, road_length_, time);
     if (settings_.mode == Mode::kCooperative) {
       Message m;
       m.sender = cav.id;
@@ -68,6 +69,7 @@ void Perception::Sense(double time, const Scene& scene) {
       // The sender knows its own state exactly; its memory is its own speed history.
       self_.Observe(time, cav, memory);
       m.tracks.push_back(self_.tracks().at(cav.id));
+      m.coverage = coverage_[cav.id];
       messages.push_back(std::move(m));
     }
   }
@@ -77,18 +79,23 @@ void Perception::Sense(double time, const Scene& scene) {
   }
 }
 
-std::vector<Track> Perception::Known(const VehicleState& cav, double time) {
+Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
+  Knowledge k;
   if (settings_.mode == Mode::kGlobal) {
-    std::vector<Track> out;
     for (const auto& [id, t] : global_.tracks())
-      if (id != cav.id) out.push_back(t);
-    return out;
+      if (id != cav.id) k.tracks.push_back(t);
+    return k;
   }
   // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.
   std::vector<Track> own;
   for (const auto& [id, t] : stores_[cav.id].tracks()) own.push_back(t);
-  if (settings_.mode == Mode::kSingle) return MergeKnown(cav.id, own, {}, time);
-  return MergeKnown(cav.id, own, channel_.Deliver(cav.id, cav.x), time);
+  std::vector<Coverage> covers = coverage_[cav.id];
+  std::vector<Message> received;
+  if (settings_.mode == Mode::kCooperative) received = channel_.Deliver(cav.id, cav.x);
+  for (const Message& m : received) covers.insert(covers.end(), m.coverage.begin(), m.coverage.end());
+  k.tracks = MergeKnown(cav.id, own, received, time);
+  k.oncoming_sight = OncomingSight(cav, covers, road_length_, time, settings_.unseen_speed);
+  return k;
 }
 
 }  // namespace overtake::control

@@ -36,9 +36,19 @@ class Perception {
   // Senses at `time`: each CAV updates its tracks from its observed set (global mode: one
   // store of every vehicle); in cooperative mode each CAV then broadcasts its state and tracks.
   void Sense(double time, const Scene& scene);
-  // The known vehicles of `cav` at `time` (the time of the last Sense), aged to `time`.
-  std::vector<Track> Known(const VehicleState& cav, double time);
-  void Forget(const std::string& cav) { stores_.erase(cav); }
+  // What `cav` knows at `time` (the time of the last Sense): the known vehicles aged to
+  // `time`, and its sight distance in the oncoming lane (coverage.h) from its own sensors
+  // and, in cooperative mode, the covers of the messages it received (global: unlimited).
+  struct Knowledge {
+    std::vector<Track> tracks;
+    double oncoming_sight = kUnlimitedSight;
+  };
+  Knowledge Know(const VehicleState& cav, double time);
+  std::vector<Track> Known(const VehicleState& cav, double time) { return Know(cav, time).tracks; }
+  void Forget(const std::string& cav) {
+    stores_.erase(cav);
+    coverage_.erase(cav);
+  }
   const TrackStore* Store(const std::string& cav) const {
     auto it = stores_.find(cav);
     return it == stores_.end() ? nullptr : &it->second;
@@ -50,6 +60,7 @@ class Perception {
   SensorSettings sensor_;
   Channel channel_;
   std::map<std::string, TrackStore> stores_;
+  std::map<std::string, std::vector<Coverage>> coverage_;  // each CAV's own covers at the last Sense
   TrackStore global_;  // global mode: every vehicle
   TrackStore self_;    // cooperative mode: each CAV's own state and speed memory, sent with its tracks
 };

@@ -20,6 +20,7 @@ bool CavSettings::IsValid(std::string* why) const {
   if (memory < 1) return Fail(why, "cav.memory: must be >= 1");
   if (accel_horizon < 0) return Fail(why, "cav.accel_horizon: must be >= 0");
   if (!(length > 0)) return Fail(why, "cav.length: must be > 0");
+  if (!(unseen_speed >= 0)) return Fail(why, "cav.unseen_speed: must be >= 0");
   return true;
 }
 

@@ -32,6 +32,7 @@ struct CavSettings {
   int accel_horizon = 4;             // H_a: steps the slope is projected, then held
   double length = 5.0;               // CAV length, m
   double track_timeout = 2.0;        // an occluded track is kept (dead reckoning) this long, s
+  double unseen_speed = 20.0;        // speed assumed for a vehicle nobody sees (safe profile: sight distance), m/s
 
   // Names the first bad field ("cav.<field>: ...") in `why`.
   bool IsValid(std::string* why) const;

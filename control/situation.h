@@ -2,6 +2,7 @@
 // selected around it (their current tracks) and the MI-MPC instance built from them.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "control/scene.h"
@@ -15,6 +16,8 @@ struct Situation {
   Frame frame;
   std::vector<Selected> selected;  // in the order of instance.vehicles (the first selected.size() of them)
   formulation::Instance instance;
+  // How far ahead the oncoming lane is known to be free of unseen vehicles (coverage.h), m.
+  double oncoming_sight = std::numeric_limits<double>::infinity();
 };
 
 // The nearest vehicle ahead of the ego in its own lane that travels in its direction (the one

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "control/coverage.h"
 #include "control/tracks.h"
 
 namespace overtake::control {
@@ -18,6 +19,7 @@ struct Message {
   double time = 0.0;      // when it was sent (its tracks' observation time), s
   double sender_x = 0.0;  // sender's front bumper on the global axis, m
   std::vector<Track> tracks;
+  std::vector<Coverage> coverage;  // what its sensors covered (beyond the paper: for sight distances)
 };
 
 // A track as seen at `now`: a track observed at t < now is moved along its direction

@@ -29,4 +29,16 @@ void ForbidOwnLaneBehind(formulation::Instance& in, int step, double front, cons
   in.vehicles.push_back(std::move(w));
 }
 
+void AddUnseenOncoming(formulation::Instance& in, double sight, double speed, double length, const std::string& id) {
+  formulation::Vehicle v;
+  v.id = id;
+  v.lane = formulation::kOncomingLane;
+  v.length = length;
+  for (int j = 0; j <= in.horizon; ++j) {
+    v.s.push_back(in.ego.s + sight + length - speed * in.dt * j);
+    v.v.push_back(speed);
+  }
+  in.vehicles.push_back(std::move(v));
+}
+
 }  // namespace overtake::control

@@ -23,4 +23,10 @@ void CloseOncomingLane(formulation::Instance& instance, int first, int last, con
 // when in its own lane.
 void ForbidOwnLaneBehind(formulation::Instance& instance, int step, double front, const std::string& id);
 
+// A vehicle nobody sees, as the worst case the sensors allow: length `length`, its front at
+// the end of the sight distance (s0 + sight), oncoming at `speed` in the oncoming lane:
+// ŝ(j) = s0 + sight + length - speed Ts j, v̂(j) = speed (Frame::Reference of an oncoming vehicle).
+void AddUnseenOncoming(formulation::Instance& instance, double sight, double speed, double length,
+                       const std::string& id);
+
 }  // namespace overtake::control

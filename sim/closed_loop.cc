@@ -25,7 +25,7 @@ ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solve
       demand_(settings.traffic, settings.run.step, settings.run.seed),
       perception_(settings.cav, settings.road.length, settings.road.lane_width, settings.control.period,
                   settings.run.seed ^ 0x9E3779B97F4A7C15ULL),
-      controller_(std::move(backend), settings.control),
+      controller_(std::move(backend), settings.control, settings.cav),
       events_(settings.road.length),
       metrics_(settings.run.warmup, settings.run.duration, settings.run.step) {}
 
@@ -58,9 +58,10 @@ control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double 
   control::Situation s;
   s.ego = cav;
   s.frame = control::Frame{cav.dir, settings_.road.length};
-  std::vector<control::Track> known = perception_.Known(cav, time);
-  control::ApplyIntents(known, intents_);
-  s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known);
+  control::Perception::Knowledge known = perception_.Know(cav, time);
+  control::ApplyIntents(known.tracks, intents_);
+  s.oncoming_sight = known.oncoming_sight;
+  s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks);
   s.instance = control::BuildInstance(cav, s.frame, s.selected, settings_.control, settings_.cav.accel_horizon);
   return s;
 }

@@ -71,6 +71,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.accel_horizon = c.Integer("cav.accel_horizon", v.accel_horizon);
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
+  v.unseen_speed = c.Number("cav.unseen_speed", v.unseen_speed);
 
   control::ControlSettings& k = s.control;
   k.profile = config::ReadChoice(c, "control.profile", k.profile);

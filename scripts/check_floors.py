@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Checks the include direction of the floors (README, "Layout").
+
+Floors, lowest first: formulation, config, io; solvers; control; sim; experiments; cli.
+A file may include its own folder and folders of lower floors, never a higher floor or
+another folder of its own floor; control/ includes neither config/ nor libsumo, and only
+sim/ includes libsumo. tests/, benchmarks/, data/ and scripts/ may include anything.
+Prints each violation as `file:line: includes X (floor N) from floor M` and exits 1 if any.
+"""
+import pathlib
+import re
+import sys
+
+FLOORS = {"formulation": 1, "config": 1, "io": 1, "solvers": 2, "control": 3, "sim": 4, "experiments": 5, "cli": 6}
+FORBIDDEN = {("control", "config")}  # beyond the floor order: control takes plain settings structs
+INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
+
+
+def violations(root):
+    for folder, floor in FLOORS.items():
+        for path in sorted((root / folder).rglob("*")):
+            if path.suffix not in (".h", ".cc"):
+                continue
+            for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+                match = INCLUDE.match(line)
+                if not match:
+                    continue
+                target = match.group(1)
+                top = target.split("/", 1)[0]
+                where = f"{path.relative_to(root)}:{number}"
+                if top == "libsumo" and folder != "sim":
+                    yield f"{where}: includes libsumo outside sim/"
+                if top not in FLOORS or top == folder or "/" not in target:
+                    continue
+                if FLOORS[top] >= floor or (folder, top) in FORBIDDEN:
+                    yield f"{where}: includes {target} (floor {FLOORS[top]}, {top}/) from floor {floor} ({folder}/)"
+
+
+def main():
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".").resolve()
+    found = list(violations(root))
+    for v in found:
+        print(v)
+    print(f"check_floors: {len(found)} violation(s)")
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
