@@ -13,7 +13,7 @@ void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::I
   for (const Selected& c : s.selected)
     if (c.lane == formulation::kOncomingLane && c.track.state.dir != s.ego.dir && std::abs(c.z - s.oncoming_sight) < 1.0)
       return;
-  AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, cav.length, kUnseenId);
+  AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, kUnseenId);
 }
 
 OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {

@@ -29,13 +29,13 @@ void ForbidOwnLaneBehind(formulation::Instance& in, int step, double front, cons
   in.vehicles.push_back(std::move(w));
 }
 
-void AddUnseenOncoming(formulation::Instance& in, double sight, double speed, double length, const std::string& id) {
+void AddUnseenOncoming(formulation::Instance& in, double sight, double speed, const std::string& id) {
   formulation::Vehicle v;
   v.id = id;
   v.lane = formulation::kOncomingLane;
-  v.length = length;
+  v.length = kWallLength;
   for (int j = 0; j <= in.horizon; ++j) {
-    v.s.push_back(in.ego.s + sight + length - speed * in.dt * j);
+    v.s.push_back(in.ego.s + sight + kWallLength - speed * in.dt * j);
     v.v.push_back(speed);
   }
   in.vehicles.push_back(std::move(v));

@@ -23,10 +23,11 @@ void CloseOncomingLane(formulation::Instance& instance, int first, int last, con
 // when in its own lane.
 void ForbidOwnLaneBehind(formulation::Instance& instance, int step, double front, const std::string& id);
 
-// A vehicle nobody sees, as the worst case the sensors allow: length `length`, its front at
-// the end of the sight distance (s0 + sight), oncoming at `speed` in the oncoming lane:
-// ŝ(j) = s0 + sight + length - speed Ts j, v̂(j) = speed (Frame::Reference of an oncoming vehicle).
-void AddUnseenOncoming(formulation::Instance& instance, double sight, double speed, double length,
-                       const std::string& id);
+// The unknown part of the oncoming lane, as the worst case the sensors allow: beyond the
+// sight distance anything may come, at up to `speed`. A body of length W in the oncoming lane
+// whose near end starts at s0 + sight and approaches at `speed`:
+//   ŝ(j) = s0 + sight + W - speed Ts j,  v̂(j) = speed  (Frame::Reference of an oncoming body),
+// so that (C4) keeps the ego, while in the oncoming lane, a margin short of the near end.
+void AddUnseenOncoming(formulation::Instance& instance, double sight, double speed, const std::string& id);
 
 }  // namespace overtake::control

@@ -2,3 +2,5 @@
 # instance building, the controller and its fallbacks.
 overtake_add_test(control_perception_test SOURCES perception_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
 overtake_add_test(control_controller_test SOURCES controller_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
+overtake_add_test(control_candidate_problems_test SOURCES candidate_problems_test.cc
+                  LIBS overtake::control overtake::solvers overtake::test_support LABELS unit TIMEOUT 120)
