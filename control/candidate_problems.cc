@@ -16,6 +16,19 @@ void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::I
   AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, kUnseenId);
 }
 
+void InflateOncoming(const Situation& s, double accel, formulation::Instance& instance) {
+  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
+    formulation::Vehicle& v = instance.vehicles[p];
+    for (int j = 1; j <= instance.horizon; ++j) {
+      const double t = instance.dt * j;
+      v.s[j] -= accel * t * t / 2;
+      v.v[j] += accel * t;
+    }
+  }
+}
+
 OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
   OwnLaneProblems out;
   formulation::Instance own = s.instance;
@@ -27,6 +40,7 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
     CloseOncomingLane(pass, H, H, kReturnWallId);
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
     AddUnseenVehicle(s, cav, pass);
+    InflateOncoming(s, settings.pass_oncoming_accel, pass);
     out.pass = std::move(pass);
   }
   out.stay = std::move(own);

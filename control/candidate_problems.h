@@ -8,6 +8,10 @@
 //           the own-lane leader there: the oncoming lane is entered only on a plan that
 //           completes the pass within the horizon (commitment);
 //     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
+//     the pass problem also with every known oncoming vehicle predicted to close in faster,
+//     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
+//     only with room for the prediction errors that accumulate while it runs, so that the
+//     committed problem of the next periods stays feasible (decisive, not chattering);
 //   in the oncoming lane:
 //     committed: the paper's instance with D(H) = 0: a plan back in the own lane (ahead
 //           or behind) within the horizon, with the unseen oncoming vehicle; the paper's
@@ -39,6 +43,9 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSetti
 
 // For a CAV in the oncoming lane: the instance with D(H) = 0.
 formulation::Instance CommittedProblem(const Situation& situation, const CavSettings& cav);
+
+// The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
+void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
 // unlimited or ends at a known oncoming vehicle (which then is the nearest threat).

@@ -36,7 +36,11 @@ bool ControlSettings::IsValid(std::string* why) const {
   if (!(fallback_decel > 0)) return Fail(why, "control.fallback_decel: must be > 0");
   if (!(stay_decel > 0 && stay_decel <= -limits.a_min))
     return Fail(why, "control.stay_decel: must be in (0, -control.a_min]");
+  if (selection.own_leaders < 0 || selection.own_followers < 0 || selection.oncoming_leaders < 0 ||
+      selection.oncoming_followers < 0)
+    return Fail(why, "control.selection: every count must be >= 0");
   if (!(pass_gain >= 0)) return Fail(why, "control.pass_gain: must be >= 0");
+  if (!(pass_oncoming_accel >= 0)) return Fail(why, "control.pass_oncoming_accel: must be >= 0");
   if (!(emergency_head_on_s >= 0)) return Fail(why, "control.emergency_head_on_s: must be >= 0");
   if (!(safety.ego_brake > 0 && safety.leader_brake > 0 && safety.follower_decel > 0))
     return Fail(why, "control.safety: ego_brake, leader_brake and follower_decel must be > 0");

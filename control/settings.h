@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/safe_distance.h"
+#include "control/selection.h"
 #include "formulation/instance.h"
 
 namespace overtake::control {
@@ -62,8 +63,13 @@ struct ControlSettings {
   // Safe profile only:
   double stay_decel = 4.5;           // the stay-and-brake plan the own lane always holds, m/s²
   double pass_gain = 1.0;            // a pass is started only when its optimum beats staying by this much
+  double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   double emergency_head_on_s = 2.0;  // shield: head-on time below which a return takes any free gap, s
   SafetyModel safety;                // shield: braking of the CAV and of others, human followers
+  // Vehicles handed to the MI-MPC per lane (paper: 3 + 1 own lane, 2 + 1 oncoming). The safe
+  // profile's default takes 4 oncoming leaders: a pass of 4-5 s meets the oncoming vehicles of
+  // up to ~150 m (sim/settings.cc sets the default by profile).
+  SelectionLimits selection;
 
   // Names the first bad field ("control.<field>: ...") in `why`.
   bool IsValid(std::string* why) const;

@@ -61,7 +61,7 @@ control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double 
   control::Perception::Knowledge known = perception_.Know(cav, time);
   control::ApplyIntents(known.tracks, intents_);
   s.oncoming_sight = known.oncoming_sight;
-  s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks);
+  s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks, settings_.control.selection);
   s.instance = control::BuildInstance(cav, s.frame, s.selected, settings_.control, settings_.cav.accel_horizon);
   return s;
 }

@@ -12,6 +12,12 @@ namespace {
 
 std::string DirName(int dir) { return dir == control::kForward ? "ab" : "ba"; }
 
+// "" (no change), "speed", "lane" or "speed+lane".
+std::string ShieldText(const control::ShieldOutcome& o) {
+  if (o.speed_capped && o.change_vetoed) return "speed+lane";
+  return o.speed_capped ? "speed" : o.change_vetoed ? "lane" : "";
+}
+
 }  // namespace
 
 RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every,
@@ -20,7 +26,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
                                    "outcome", "success", "ahead_at_start", "passed", "min_gap_oncoming_m", "measured"}),
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
-                                   "vehicles"}),
+                                   "vehicles", "plan", "shield"}),
       trajectories_(out / "trajectories.csv",
                     {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
       dump_dir_(std::move(dump_dir)),
@@ -43,7 +49,7 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                std::to_string(static_cast<int>(d.fallback)),
                relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? Num(relaxed->solve_time_ms) : "",
                std::to_string(instance.ego.lane), std::to_string(d.target_lane), Num(cav.speed), Num(d.target_speed),
-               std::to_string(instance.vehicles.size())});
+               std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield)});
   if (!dump_dir_.empty() && solve_count_ % dump_every_ == 0) {
     std::ostringstream name;
     name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav.id << ".json";

@@ -97,7 +97,14 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
   k.stay_decel = c.Number("control.stay_decel", k.stay_decel);
   k.pass_gain = c.Number("control.pass_gain", k.pass_gain);
+  k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
+  control::SelectionLimits& sel = k.selection;
+  const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;
+  sel.own_leaders = c.Integer("control.selection.own_leaders", sel.own_leaders);
+  sel.own_followers = c.Integer("control.selection.own_followers", sel.own_followers);
+  sel.oncoming_leaders = c.Integer("control.selection.oncoming_leaders", oncoming_default);
+  sel.oncoming_followers = c.Integer("control.selection.oncoming_followers", sel.oncoming_followers);
   control::SafetyModel& m = k.safety;
   m.ego_brake = c.Number("control.safety.ego_brake", -k.limits.a_min);
   m.leader_brake = c.Number("control.safety.leader_brake", m.leader_brake);
