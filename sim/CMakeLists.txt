@@ -3,6 +3,7 @@
 # outputs). overtake_sim: the libsumo side (network, world, the closed loop).
 overtake_add_library(overtake_sim_core overtake::sim_core
   SOURCES settings.cc events.cc collisions.cc metrics.cc outputs.cc run_outputs.cc demand.cc vehicle_types.cc
+          safety_measures.cc attempt_outcomes.cc sumo_ssm.cc
   DEPS overtake::control overtake::config nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)

@@ -19,6 +19,8 @@ double GapToOncoming(const control::VehicleState& ego, const control::Scene& sce
 void EventDetector::Close(Attempt a, double time, const std::string& outcome) {
   a.end = time;
   a.outcome = outcome;
+  const bool returned = outcome == "success" || outcome == "failed";
+  a.ended_by = !returned ? "" : a.ended_by.empty() ? "sumo" : a.ended_by;
   done_.push_back(std::move(a));
 }
 
@@ -66,6 +68,11 @@ void EventDetector::Update(double time, const control::Scene& scene) {
     }
   }
   for (auto& [id, a] : open_) a.end_s = control::Frame{a.dir, road_length_}.S(by_id[id]->x);
+}
+
+void EventDetector::NoteReturnCommand(const std::string& cav, bool by_fallback) {
+  auto it = open_.find(cav);
+  if (it != open_.end()) it->second.ended_by = by_fallback ? "fallback" : "plan";
 }
 
 void EventDetector::Finish(double time) {

@@ -25,6 +25,11 @@ struct Attempt {
   bool success = false;
   std::string outcome = "open";          // success | failed | left | unfinished | open
   double min_gap_oncoming = std::numeric_limits<double>::infinity();  // front-to-front, m
+  // Who brought the CAV back to its own lane (success / failed): "plan" (the MPC's plan),
+  // "fallback" (a fallback's decision; EventDetector::NoteReturnCommand) or "sumo" (no return
+  // command noted: SUMO moved it, e.g. LC2013 in the baselines). "" while open and for
+  // attempts that did not return (left / unfinished).
+  std::string ended_by;
 };
 
 class EventDetector {
@@ -37,6 +42,10 @@ class EventDetector {
   const std::vector<Attempt>& attempts() const { return done_; }
   // Attempts closed since the last call (for streaming to events.csv).
   std::vector<Attempt> TakeClosed();
+  // The loop commanded `cav` back to its own lane, by the plan or by a fallback. Remembered on
+  // the CAV's open attempt (the latest command wins) and set as Attempt::ended_by when it
+  // returns; ignored when `cav` has no open attempt.
+  void NoteReturnCommand(const std::string& cav, bool by_fallback);
 
  private:
   void Close(Attempt a, double time, const std::string& outcome);

@@ -46,6 +46,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   run.time_to_teleport = c.Number("sim.time_to_teleport", run.time_to_teleport);
   run.collision_action = c.String("sim.collision_action", run.collision_action);
   run.progress_interval = c.Number("sim.progress_interval", run.progress_interval);
+  run.sumo_ssm = c.Boolean("sim.sumo_ssm", run.sumo_ssm);
 
   TrafficSettings& t = s.traffic;
   t.flow = c.Number("traffic.flow", t.flow);

@@ -26,6 +26,7 @@ struct RunSettings {
   double time_to_teleport = 120.0;   // SUMO --time-to-teleport, s (deadlocks), <= 0: off
   std::string collision_action = "remove";  // SUMO --collision.action
   double progress_interval = 5.0;    // wall seconds between progress lines on stderr (0: off)
+  bool sumo_ssm = false;             // SUMO's SSM device, HDV emergency warnings (sim/sumo_ssm.h)
 };
 
 struct TrafficSettings {

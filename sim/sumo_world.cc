@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "sim/network.h"
+#include "sim/sumo_ssm.h"
 #include "sim/vehicle_types.h"
 
 namespace overtake::sim {
@@ -27,7 +28,11 @@ SumoWorld::SumoWorld(const std::filesystem::path& net, const std::filesystem::pa
       "--error-log", (log_dir / "sumo-errors.log").string(),
       "--begin", "0",
   };
+  // sim.sumo_ssm: SUMO's SSM device on the CAV vType (1.15 cannot add it to a vehicle later) and
+  // emergency-braking warnings for HDV decelerations above 4.5 m/s², as cross-checks (sim/sumo_ssm.h).
+  if (s.run.sumo_ssm) for (std::string& a : SumoCrossCheckArguments(log_dir)) args.push_back(std::move(a));
   libsumo::Simulation::load(args);
+  if (s.run.sumo_ssm) libsumo::VehicleType::setParameter(kCavType, kSsmDeviceParam, "true");
   open_ = true;
 }
 

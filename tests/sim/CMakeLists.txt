@@ -1,6 +1,8 @@
-# Unit tests of the SUMO side that need no SUMO (events, collisions, metrics, demand, outputs),
+# Unit tests of the SUMO side that need no SUMO (events, collisions, metrics, demand, outputs,
+# safety measures and the readers of SUMO's SSM output),
 # and SUMO integration runs (label sumo).
 overtake_add_test(sim_events_metrics_test SOURCES events_metrics_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
+overtake_add_test(sim_safety_measures_test SOURCES safety_measures_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 if(TARGET overtake_sim)
   overtake_add_cli_test(sim_sumo_integration_test SOURCES sumo_integration_test.cc LABELS sumo TIMEOUT 900)
 endif()
