@@ -29,6 +29,17 @@ void InflateOncoming(const Situation& s, double accel, formulation::Instance& in
   }
 }
 
+void KeepHeadOnTime(const Situation& s, double time, formulation::Instance& instance) {
+  for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
+    formulation::Vehicle& v = instance.vehicles[p];
+    const bool known_oncoming = p < static_cast<int>(s.selected.size()) &&
+                                s.selected[p].lane == formulation::kOncomingLane &&
+                                s.selected[p].track.state.dir != s.ego.dir;
+    if (!known_oncoming && v.id != kUnseenId) continue;
+    for (int j = 1; j <= instance.horizon; ++j) v.s[j] -= time * (v.v[j] + instance.limits.v_max);
+  }
+}
+
 OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
   OwnLaneProblems out;
   formulation::Instance own = s.instance;
@@ -41,6 +52,7 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
     AddUnseenVehicle(s, cav, pass);
     InflateOncoming(s, settings.pass_oncoming_accel, pass);
+    KeepHeadOnTime(s, settings.head_on_time, pass);
     out.pass = std::move(pass);
   }
   out.stay = std::move(own);
@@ -48,9 +60,10 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
   return out;
 }
 
-formulation::Instance CommittedProblem(const Situation& s, const CavSettings& cav) {
+formulation::Instance CommittedProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
   formulation::Instance committed = s.instance;
   AddUnseenVehicle(s, cav, committed);
+  KeepHeadOnTime(s, settings.head_on_time, committed);
   CloseOncomingLane(committed, committed.horizon, committed.horizon, kReturnWallId);
   return committed;
 }

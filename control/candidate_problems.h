@@ -8,6 +8,7 @@
 //           the own-lane leader there: the oncoming lane is entered only on a plan that
 //           completes the pass within the horizon (commitment);
 //     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
+//     both keep an extra head-on time to oncoming vehicles (KeepHeadOnTime);
 //     the pass problem also with every known oncoming vehicle predicted to close in faster,
 //     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
 //     only with room for the prediction errors that accumulate while it runs, so that the
@@ -42,10 +43,17 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSetti
                                   const CavSettings& cav);
 
 // For a CAV in the oncoming lane: the instance with D(H) = 0.
-formulation::Instance CommittedProblem(const Situation& situation, const CavSettings& cav);
+formulation::Instance CommittedProblem(const Situation& situation, const ControlSettings& settings,
+                                       const CavSettings& cav);
 
 // The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
+
+// Head-on time: every oncoming vehicle of `instance` (known, or the unseen body) is moved
+// T (v̂q(j) + v̄) closer, so that the paper's margin M0 + ... + (Ml/v̄)(u + v̂q) grows by at
+// least T times the closing speed (u <= v̄): a CAV in the oncoming lane keeps a time-to-
+// collision of T more than the paper's Ml/v̄ (0.5 s) to every oncoming vehicle.
+void KeepHeadOnTime(const Situation& situation, double time, formulation::Instance& instance);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
 // unlimited or ends at a known oncoming vehicle (which then is the nearest threat).

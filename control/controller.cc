@@ -152,7 +152,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
-    solvers::Solution committed = solve(CommittedProblem(s, cav_));
+    solvers::Solution committed = solve(CommittedProblem(s, settings_, cav_));
     if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
   }
   solvers::Solution paper;

@@ -63,6 +63,7 @@ struct ControlSettings {
   // Safe profile only:
   double stay_decel = 4.5;           // the stay-and-brake plan the own lane always holds, m/s²
   double pass_gain = 1.0;            // a pass is started only when its optimum beats staying by this much
+  double head_on_time = 1.0;         // extra time-to-collision kept to oncoming vehicles in the oncoming lane, s
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   double emergency_head_on_s = 2.0;  // shield: head-on time below which a return takes any free gap, s
   SafetyModel safety;                // shield: braking of the CAV and of others, human followers

@@ -27,7 +27,8 @@ ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solve
                   settings.run.seed ^ 0x9E3779B97F4A7C15ULL),
       controller_(std::move(backend), settings.control, settings.cav),
       events_(settings.road.length),
-      metrics_(settings.run.warmup, settings.run.duration, settings.run.step) {}
+      metrics_(settings.run.warmup, settings.run.duration, settings.run.step),
+      safety_(SafetySettings{settings.run.step}) {}
 
 void ClosedLoop::Run() {
   wall_start_ = last_progress_ = std::chrono::steady_clock::now();
@@ -38,7 +39,13 @@ void ClosedLoop::Run() {
     Step(k);
   }
   events_.Finish(settings_.run.duration);
-  for (const Attempt& a : events_.TakeClosed()) outputs_.Attempt(a, metrics_.Measuring(a.start));
+  WriteClosedAttempts();
+  safety_.Finish(settings_.run.duration);
+}
+
+void ClosedLoop::WriteClosedAttempts() {
+  for (const Attempt& a : events_.TakeClosed())
+    outputs_.Attempt(a, metrics_.Measuring(a.start), safety_.ForAttempt(a.cav, a.start, a.end));
 }
 
 void ClosedLoop::ControlPeriod(double time) {
@@ -81,6 +88,7 @@ void ClosedLoop::Actuate(const control::VehicleState& cav, const control::Decisi
       pending_out_.insert(cav.id);
     } else {
       world_.ChangeToOwn(cav.id);
+      events_.NoteReturnCommand(cav.id, d.fallback != control::FallbackKind::kNone);
     }
   } else if (lane == formulation::kOncomingLane) {
     // Staying in the oncoming lane: an explicit request to stay until the next decision,
@@ -128,8 +136,9 @@ void ClosedLoop::Record(long k, double now) {
     perception_.Forget(it->first);
     it = ramps_.erase(it);
   }
+  safety_.Update(now, previous_, scene_, metrics_.Measuring(now));
   events_.Update(now, scene_);
-  for (const Attempt& a : events_.TakeClosed()) outputs_.Attempt(a, metrics_.Measuring(a.start));
+  WriteClosedAttempts();
   metrics_.OnStep(now, scene_);
   if (trajectory_every_ > 0 && (k + 1) % trajectory_every_ == 0) outputs_.Trajectories(now, scene_);
 }

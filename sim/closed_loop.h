@@ -17,6 +17,7 @@
 #include "sim/events.h"
 #include "sim/metrics.h"
 #include "sim/run_outputs.h"
+#include "sim/safety_measures.h"
 #include "sim/settings.h"
 #include "sim/sumo_world.h"
 
@@ -44,6 +45,7 @@ class ClosedLoop {
   const EventDetector& events() const { return events_; }
   const CollisionLog& collisions() const { return collisions_; }
   const Metrics& metrics() const { return metrics_; }
+  const SafetyMonitor& safety() const { return safety_; }
   long lane_changes_refused() const { return lane_changes_refused_; }
   const std::string& backend_name() const { return backend_name_; }
 
@@ -57,8 +59,11 @@ class ClosedLoop {
   void Actuate(const control::VehicleState& cav, const control::Decision& decision);
   // Every SUMO step: ramps, demand, SUMO, then Record.
   void Step(long k);
-  // Collisions (SUMO's and geometric), teleports, arrivals, attempts, metrics, trajectories.
+  // Collisions (SUMO's and geometric), teleports, arrivals, safety measures, attempts,
+  // metrics, trajectories.
   void Record(long k, double now);
+  // The attempts closed since the last call, with their safety measures, to events.csv.
+  void WriteClosedAttempts();
   void ReportProgress(long k, double now);
 
   SimulationSettings settings_;
@@ -76,6 +81,7 @@ class ClosedLoop {
   EventDetector events_;
   CollisionLog collisions_;
   Metrics metrics_;
+  SafetyMonitor safety_;
 
   control::Scene scene_, previous_;
   std::map<std::string, SpeedRamp> ramps_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <iostream>
 
@@ -11,7 +13,10 @@
 #include "sim/closed_loop.h"
 #include "sim/network.h"
 #include "sim/outputs.h"
+#include "sim/attempt_outcomes.h"
 #include "sim/run_outputs.h"
+#include "sim/safety_measures.h"
+#include "sim/sumo_ssm.h"
 #include "sim/settings.h"
 #include "sim/sumo_world.h"
 #include "sim/vehicle_types.h"
@@ -45,6 +50,32 @@ std::string TimeBudgetNote(const config::Config& config, const SimulationSetting
          " ms\n";
 }
 
+// metrics.json of a finished loop: the run's metrics, its safety measures and attempt outcomes.
+nlohmann::json RunMetricsJson(const ClosedLoop& loop, const SimulationSettings& settings) {
+  nlohmann::json m = loop.metrics().MetricsJson(loop.events().attempts(), loop.collisions());
+  m["mode"] = std::string(config::ToString(settings.cav.mode));
+  m["profile"] = std::string(config::ToString(settings.control.profile));
+  m["backend"] = loop.backend_name();
+  m["seed"] = settings.run.seed;
+  m["lane_changes_refused"] = loop.lane_changes_refused();
+  m["collisions"] = CollisionsJson(loop.collisions());
+  m.update(loop.safety().Json());
+  m.update(AttemptOutcomesJson(SummarizeAttempts(loop.events().attempts(), settings.run.warmup)));
+  return m;
+}
+
+// sim.sumo_ssm: SUMO's own measures of the same things, read after SUMO closed its files.
+void AddSumoCrossCheck(const std::filesystem::path& out, const SimulationSettings& settings, nlohmann::json& m) {
+  const SafetySettings safety;
+  m.update(SsmJson(SummarizeSsm(ReadSsmFile(out / kSsmFileName).value_or(std::vector<SsmEncounter>{}),
+                                safety.ttc_threshold, settings.run.warmup)));
+  std::ifstream log(out / "sumo-errors.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  m["sumo_hdv_emergency_brakes"] = CountEmergencyBrakeEpisodes(
+      ParseEmergencyBraking(text), [](const std::string& id) { return id.rfind("hdv.", 0) == 0; },
+      settings.run.warmup);
+}
+
 }  // namespace
 
 RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
@@ -63,23 +94,24 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
   RunOutputs outputs(out, options.dump_instances, options.dump_every, settings.road.length);
-  SumoWorld world(net, net_dir / "vehicles.add.xml", settings, out);
-  ClosedLoop loop(settings, std::move(backend), world, outputs, options.progress);
-  loop.Run();
+  nlohmann::json m;
+  nlohmann::json timing;
+  {
+    SumoWorld world(net, net_dir / "vehicles.add.xml", settings, out);
+    ClosedLoop loop(settings, std::move(backend), world, outputs, options.progress);
+    loop.Run();
+    m = RunMetricsJson(loop, settings);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    timing = loop.metrics().TimingJson(wall_s, settings.run.duration);
+  }  // SUMO is closed here: its own output files are complete.
+  if (settings.run.sumo_ssm) AddSumoCrossCheck(out, settings, m);
 
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   RunSummary summary;
-  summary.wall_s = wall_s;
+  summary.wall_s = timing["wall_s"];
   summary.simulated_s = settings.run.duration;
-  nlohmann::json m = loop.metrics().MetricsJson(loop.events().attempts(), loop.collisions());
-  m["mode"] = std::string(config::ToString(settings.cav.mode));
-  m["backend"] = loop.backend_name();
-  m["seed"] = settings.run.seed;
-  m["lane_changes_refused"] = loop.lane_changes_refused();
-  m["collisions"] = CollisionsJson(loop.collisions());
   summary.metrics_json = m.dump(2) + "\n";
   outputs.Commit();
-  AtomicWriteFile(out / "timing.json", loop.metrics().TimingJson(wall_s, settings.run.duration).dump(2) + "\n");
+  AtomicWriteFile(out / "timing.json", timing.dump(2) + "\n");
   AtomicWriteFile(out / "metrics.json", summary.metrics_json);
   return summary;
 }

@@ -23,7 +23,8 @@ std::string ShieldText(const control::ShieldOutcome& o) {
 RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every,
                        double road_length)
     : events_(out / "events.csv", {"cav", "direction", "start_s", "end_s", "duration_s", "start_pos_m", "end_pos_m",
-                                   "outcome", "success", "ahead_at_start", "passed", "min_gap_oncoming_m", "measured"}),
+                                   "outcome", "success", "ahead_at_start", "passed", "min_gap_oncoming_m", "measured",
+                                   "ended_by", "min_ttc_s", "conflicts", "standoffs"}),
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
                                    "vehicles", "plan", "shield"}),
@@ -35,10 +36,11 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
   if (!dump_dir_.empty()) std::filesystem::create_directories(dump_dir_);
 }
 
-void RunOutputs::Attempt(const sim::Attempt& a, bool measured) {
+void RunOutputs::Attempt(const sim::Attempt& a, bool measured, const AttemptSafety& safety) {
   events_.Row({a.cav, DirName(a.dir), Num(a.start), Num(a.end), Num(a.end - a.start), Num(a.start_s), Num(a.end_s),
                a.outcome, a.success ? "1" : "0", std::to_string(a.ahead_at_start.size()), std::to_string(a.passed),
-               Num(a.min_gap_oncoming), measured ? "1" : "0"});
+               Num(a.min_gap_oncoming), measured ? "1" : "0", a.ended_by, Num(safety.min_ttc),
+               std::to_string(safety.conflicts), std::to_string(safety.standoffs)});
 }
 
 void RunOutputs::Solve(double time, const control::VehicleState& cav, const std::string& backend,

@@ -10,6 +10,7 @@
 #include "formulation/instance.h"
 #include "sim/events.h"
 #include "sim/outputs.h"
+#include "sim/safety_measures.h"
 
 namespace overtake::sim {
 
@@ -18,7 +19,7 @@ class RunOutputs {
   // Opens the CSV files in `out`; instances go to `dump_dir` every `dump_every`-th solve ("" = none).
   RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every, double road_length);
 
-  void Attempt(const sim::Attempt& attempt, bool measured);
+  void Attempt(const sim::Attempt& attempt, bool measured, const AttemptSafety& safety);
   // One controller decision of `cav` at `time` on `instance`, with the backend's name.
   void Solve(double time, const control::VehicleState& cav, const std::string& backend,
              const formulation::Instance& instance, const control::Decision& decision);

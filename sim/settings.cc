@@ -98,6 +98,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
   k.stay_decel = c.Number("control.stay_decel", k.stay_decel);
   k.pass_gain = c.Number("control.pass_gain", k.pass_gain);
+  k.head_on_time = c.Number("control.head_on_time", k.head_on_time);
   k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
   control::SelectionLimits& sel = k.selection;
