@@ -21,6 +21,7 @@ find_package(NLopt REQUIRED)
 
 include(cmake/overtake_helpers.cmake)
 
+add_subdirectory(io)
 add_subdirectory(formulation)
 add_subdirectory(config)
 add_subdirectory(solvers)
