@@ -18,7 +18,7 @@
 #include "experiments/sweep/slurm_script.h"
 #include "experiments/sweep/sweep_manifest.h"
 #include "experiments/sweep/sweep_spec.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
 
 namespace overtake::cli {
 namespace {
@@ -69,7 +69,7 @@ int RunSweep(const SweepArgs& args) {
     if (args.executor == "slurm") {
       fs::create_directories(out / "slurm");
       const fs::path script = out / "slurm" / "sweep.sbatch";
-      sim::AtomicWriteFile(script, ex::SlurmArrayScript(commands, todo, binary, out));
+      io::AtomicWriteFile(script, ex::SlurmArrayScript(commands, todo, binary, out));
       std::cout << "sbatch " << script.string() << "\n# then rerun this sweep command to collect sweep.json and summary.csv\n";
       return 0;
     }

@@ -1,3 +1,3 @@
 overtake_add_library(overtake_config overtake::config
   SOURCES config.cc
-  PRIVATE_DEPS PkgConfig::TOMLPP)
+  PRIVATE_DEPS overtake::io PkgConfig::TOMLPP)

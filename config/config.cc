@@ -6,10 +6,23 @@
 
 #include <toml++/toml.h>
 
+#include "io/number_text.h"
+
 namespace overtake::config {
 namespace {
 
+// A TOML float: io::NumberText, with ".0" when that reads as an integer (toml++ writes floats
+// with 17 digits: 0.1 as 0.10000000000000001).
+std::string FloatText(double x) {
+  std::string text = io::NumberText(x);
+  if (text.find_first_of(".en") == std::string::npos) text += ".0";  // "inf" and "nan" have an n
+  return text;
+}
+
+// A value as TOML text, written by toml++ except for a float (FloatText); floats inside
+// arrays are toml++'s.
 std::string NodeToToml(const toml::node& node) {
+  if (const auto* x = node.as_floating_point()) return FloatText(x->get());
   std::ostringstream out;
   if (const auto* table = node.as_table()) out << toml::toml_formatter(*table);
   else if (const auto* array = node.as_array()) out << toml::toml_formatter(*array);
@@ -97,9 +110,7 @@ double Config::Number(const std::string& key, double fallback) {
     if (!x || !(node->get("v")->is_number())) Fail(key, *v, "a number");
     result = *x;
   }
-  std::ostringstream out;
-  out << toml::toml_formatter(toml::value<double>(result));
-  resolved_[key] = out.str();
+  resolved_[key] = FloatText(result);
   return result;
 }
 

@@ -1,9 +1,9 @@
 # The simulation layer. overtake_sim_core: everything testable without SUMO (sensing,
-# tracks, V2V, prediction, selection, instance building, controller, events, metrics,
-# outputs). overtake_sim: the libsumo side (network, vehicle types, world, run loop).
+# tracks, V2V, prediction, selection, instance building, controller, events, metrics).
+# overtake_sim: the libsumo side (network, vehicle types, world, run loop).
 overtake_add_library(overtake_sim_core overtake::sim_core
   SOURCES settings.cc sensing.cc tracks.cc v2v.cc prediction.cc selection.cc instance_builder.cc
-          controller.cc events.cc collisions.cc metrics.cc outputs.cc perception.cc demand.cc vehicle_types.cc
+          controller.cc events.cc collisions.cc metrics.cc perception.cc demand.cc vehicle_types.cc
   DEPS overtake::formulation overtake::solvers_api overtake::config nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)
@@ -11,7 +11,7 @@ find_path(SUMO_INCLUDE_DIR NAMES libsumo/libsumo.h REQUIRED)
 
 overtake_add_library(overtake_sim overtake::sim
   SOURCES network.cc sumo_world.cc run.cc
-  DEPS overtake::sim_core overtake::solver_config
+  DEPS overtake::sim_core overtake::solver_config overtake::io
   PRIVATE_DEPS ${SUMOCPP_LIBRARY})
 target_include_directories(overtake_sim PRIVATE ${SUMO_INCLUDE_DIR})
 

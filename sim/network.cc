@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
 
 namespace overtake::sim {
 
@@ -23,8 +23,8 @@ std::filesystem::path BuildNetwork(const RoadSettings& road, const std::filesyst
     edg << "  <edge id=\"" << e << "\" from=\"" << (fwd ? "A" : "B") << "\" to=\"" << (fwd ? "B" : "A")
         << "\" numLanes=\"1\" speed=\"" << road.speed_limit << "\" width=\"" << road.lane_width << "\"/>\n";
   }
-  AtomicWriteFile(dir / "road.nod.xml", nod.str());
-  AtomicWriteFile(dir / "road.edg.xml", "<edges>\n" + edg.str() + "</edges>\n");
+  io::AtomicWriteFile(dir / "road.nod.xml", nod.str());
+  io::AtomicWriteFile(dir / "road.edg.xml", "<edges>\n" + edg.str() + "</edges>\n");
   const std::filesystem::path net = dir / "road.net.xml";
   const std::string cmd = "netconvert --no-warnings true --opposites.guess true --no-turnarounds true"
                           " --offset.disable-normalization true --junctions.corner-detail 0"

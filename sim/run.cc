@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "formulation/instance_io.h"
+#include "io/atomic_file.h"
+#include "io/csv.h"
 #include "sim/collisions.h"
 #include "sim/controller.h"
 #include "sim/demand.h"
@@ -20,7 +22,6 @@
 #include "sim/instance_builder.h"
 #include "sim/metrics.h"
 #include "sim/network.h"
-#include "sim/outputs.h"
 #include "sim/perception.h"
 #include "sim/selection.h"
 #include "sim/settings.h"
@@ -56,18 +57,19 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   const std::filesystem::path out = options.out;
   std::filesystem::create_directories(out);
   if (!options.dump_instances.empty()) std::filesystem::create_directories(options.dump_instances);
-  AtomicWriteFile(out / "config.toml", config.ResolvedToml());
+  io::AtomicWriteFile(out / "config.toml", config.ResolvedToml());
   const std::filesystem::path net_dir = out / "network";
   const std::filesystem::path net = BuildNetwork(settings.road, net_dir);
-  AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
+  io::AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
-  CsvFile events_csv(out / "events.csv", {"cav", "direction", "start_s", "end_s", "duration_s", "start_pos_m",
-                                          "end_pos_m", "outcome", "success", "ahead_at_start", "passed",
-                                          "min_gap_oncoming_m", "measured"});
-  CsvFile solves_csv(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective",
-                                          "fallback", "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed", "vehicles"});
-  CsvFile traj_csv(out / "trajectories.csv", {"time_s", "vehicle", "type", "direction", "position_m", "lane",
-                                              "speed_mps"});
+  io::CsvFile events_csv(out / "events.csv", {"cav", "direction", "start_s", "end_s", "duration_s", "start_pos_m",
+                                              "end_pos_m", "outcome", "success", "ahead_at_start", "passed",
+                                              "min_gap_oncoming_m", "measured"});
+  io::CsvFile solves_csv(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective",
+                                              "fallback", "fallback_status", "fallback_ms", "lane", "target_lane",
+                                              "speed", "target_speed", "vehicles"});
+  io::CsvFile traj_csv(out / "trajectories.csv", {"time_s", "vehicle", "type", "direction", "position_m", "lane",
+                                                  "speed_mps"});
 
   const ControlSettings& ctl = settings.control;
   const int period_steps = static_cast<int>(std::lround(ctl.period / settings.run.step));
@@ -93,9 +95,10 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
 
   auto write_events = [&](const std::vector<Attempt>& closed) {
     for (const Attempt& a : closed)
-      events_csv.Row({a.cav, DirName(a.dir), Num(a.start), Num(a.end), Num(a.end - a.start), Num(a.start_s),
-                      Num(a.end_s), a.outcome, a.success ? "1" : "0", std::to_string(a.ahead_at_start.size()),
-                      std::to_string(a.passed), Num(a.min_gap_oncoming), metrics.Measuring(a.start) ? "1" : "0"});
+      events_csv.Row({a.cav, DirName(a.dir), io::CsvNumber(a.start), io::CsvNumber(a.end),
+                      io::CsvNumber(a.end - a.start), io::CsvNumber(a.start_s), io::CsvNumber(a.end_s), a.outcome,
+                      a.success ? "1" : "0", std::to_string(a.ahead_at_start.size()), std::to_string(a.passed),
+                      io::CsvNumber(a.min_gap_oncoming), metrics.Measuring(a.start) ? "1" : "0"});
   };
 
   for (const Insertion& in : ParseScenario(settings.traffic.scenario)) world.Insert(in);
@@ -119,17 +122,19 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
         const bool measured = metrics.Measuring(t);
         metrics.OnSolve(backend_name, d.solution.solve_time_ms, d.fallback_kind, measured);
         if (d.relaxed_solution) metrics.OnSolveTime(backend_name, d.relaxed_solution->solve_time_ms);
-        solves_csv.Row({Num(t), cav.id, backend_name, std::string(solvers::ToString(d.solution.status)),
-                        Num(d.solution.solve_time_ms), std::to_string(d.solution.nodes), Num(d.solution.objective),
+        solves_csv.Row({io::CsvNumber(t), cav.id, backend_name, std::string(solvers::ToString(d.solution.status)),
+                        io::CsvNumber(d.solution.solve_time_ms), std::to_string(d.solution.nodes),
+                        io::CsvNumber(d.solution.objective),
                         std::to_string(d.fallback_kind),
                         d.relaxed_solution ? std::string(solvers::ToString(d.relaxed_solution->status)) : "",
-                        d.relaxed_solution ? Num(d.relaxed_solution->solve_time_ms) : "",
+                        d.relaxed_solution ? io::CsvNumber(d.relaxed_solution->solve_time_ms) : "",
                         std::to_string(instance.ego.lane), std::to_string(d.target_lane),
-                        Num(cav.speed), Num(d.target_speed), std::to_string(instance.vehicles.size())});
+                        io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
+                        std::to_string(instance.vehicles.size())});
         if (!options.dump_instances.empty() && solve_count % options.dump_every == 0) {
           std::ostringstream name;
           name << "t" << std::setw(7) << std::setfill('0') << std::lround(t * 10) << "_" << cav.id << ".json";
-          AtomicWriteFile(options.dump_instances / name.str(), formulation::SerializeInstance(instance) + "\n");
+          io::AtomicWriteFile(options.dump_instances / name.str(), formulation::SerializeInstance(instance) + "\n");
         }
         ++solve_count;
         if (controlled.insert(cav.id).second) world.TakeControl(cav.id);
@@ -192,8 +197,8 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
     metrics.OnStep(now, scene);
     if (traj_every > 0 && (k + 1) % traj_every == 0) {
       for (const VehicleState& v : scene)
-        traj_csv.Row({Num(now), v.id, v.cav ? "cav" : "hdv", DirName(v.dir), Num(Frame{v.dir, L}.S(v.x)),
-                      v.opposite ? "1" : "0", Num(v.speed)});
+        traj_csv.Row({io::CsvNumber(now), v.id, v.cav ? "cav" : "hdv", DirName(v.dir),
+                      io::CsvNumber(Frame{v.dir, L}.S(v.x)), v.opposite ? "1" : "0", io::CsvNumber(v.speed)});
     }
     if (options.progress && settings.run.progress_interval > 0) {
       const auto wall_now = std::chrono::steady_clock::now();
@@ -230,8 +235,8 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   events_csv.Commit();
   solves_csv.Commit();
   traj_csv.Commit();
-  AtomicWriteFile(out / "timing.json", metrics.TimingJson(wall_s, settings.run.duration).dump(2) + "\n");
-  AtomicWriteFile(out / "metrics.json", summary.metrics_json);
+  io::AtomicWriteFile(out / "timing.json", metrics.TimingJson(wall_s, settings.run.duration).dump(2) + "\n");
+  io::AtomicWriteFile(out / "metrics.json", summary.metrics_json);
   return summary;
 }
 

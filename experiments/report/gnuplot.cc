@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
 
 namespace overtake::experiments {
 
@@ -26,7 +26,7 @@ std::string GnuplotString(const std::string& text) {
 }
 
 bool RunGnuplot(const std::filesystem::path& script_path, const std::string& script, std::string* why) {
-  sim::AtomicWriteFile(script_path, script);
+  io::AtomicWriteFile(script_path, script);
   const std::string log = script_path.string() + ".log";
   const std::string cmd = "gnuplot '" + script_path.string() + "' > '" + log + "' 2>&1";
   const int rc = std::system(cmd.c_str());

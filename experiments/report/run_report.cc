@@ -8,7 +8,7 @@
 
 #include "config/config.h"
 #include "experiments/report/run_metrics.h"
-#include "experiments/sweep/toml_text.h"
+#include "io/number_text.h"
 
 namespace overtake::experiments {
 namespace {
@@ -70,7 +70,7 @@ std::string DrawSpaceTime(const fs::path& run_folder, const RunReportSettings& s
     // No resolved config: the default road length.
   }
   const std::string cmd = "bash '" + settings.space_time_script.string() + "' '" + run_folder.string() + "' " +
-                          NumberText(length) + " " + settings.direction + " > /dev/null";
+                          io::NumberText(length) + " " + settings.direction + " > /dev/null";
   if (std::system(cmd.c_str()) != 0) {
     *why = "failed: " + cmd;
     return "";

@@ -2,10 +2,9 @@
 
 #include <map>
 
-#include "experiments/report/csv_text.h"
 #include "experiments/report/run_metrics.h"
 #include "experiments/sweep/toml_text.h"
-#include "sim/outputs.h"
+#include "io/csv.h"
 
 namespace overtake::experiments {
 
@@ -51,17 +50,17 @@ void WriteAggregateCsv(const std::filesystem::path& path, const SeedAggregate& a
   for (const MetricColumn& c : MetricColumns()) {
     for (const char* suffix : {"_mean", "_lo", "_hi", "_min", "_max"}) header.push_back(std::string(c.name) + suffix);
   }
-  std::string text = CsvLine(header);
+  io::CsvFile csv(path, header);
   for (const SeedGroup& g : aggregate.groups) {
     std::vector<std::string> cells;
     for (const Assignment& a : g.values) cells.push_back(DisplayText(a.value));
     cells.push_back(std::to_string(g.runs));
     for (const SeedStatistics& s : g.metrics) {
-      for (double x : {s.mean, s.lo, s.hi, s.min, s.max}) cells.push_back(CsvNumber(x));
+      for (double x : {s.mean, s.lo, s.hi, s.min, s.max}) cells.push_back(io::CsvRounded(x, kReportDigits));
     }
-    text += CsvLine(cells);
+    csv.Row(cells);
   }
-  sim::AtomicWriteFile(path, text);
+  csv.Commit();
 }
 
 }  // namespace overtake::experiments

@@ -9,7 +9,8 @@
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/run_metrics.h"
 #include "experiments/sweep/toml_text.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
+#include "io/number_text.h"
 
 namespace overtake::experiments {
 namespace {
@@ -81,7 +82,8 @@ std::vector<Series> SplitSeries(const SeedAggregate& aggregate, std::size_t x) {
   return series;
 }
 
-std::string Num(double v) { return std::isnan(v) ? "NaN" : NumberText(v); }
+// A number in gnuplot data and scripts (gnuplot reads NaN as a missing point).
+std::string Num(double v) { return std::isnan(v) ? "NaN" : io::NumberText(v); }
 
 int MaxRuns(const SeedAggregate& aggregate) {
   int runs = 0;
@@ -133,7 +135,7 @@ std::string LineData(const std::vector<Series>& series, std::size_t metric) {
 
 bool Draw(const fs::path& dir, const std::string& name, const std::string& data, const std::string& body,
           std::vector<std::string>* problems) {
-  sim::AtomicWriteFile(dir / (name + ".dat"), data);
+  io::AtomicWriteFile(dir / (name + ".dat"), data);
   std::string why;
   const std::string script = GnuplotHeader(dir / (name + ".png")) + body;
   if (RunGnuplot(dir / (name + ".gp"), script, &why)) return true;

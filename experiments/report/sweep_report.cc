@@ -9,8 +9,8 @@
 #include "experiments/report/sweep_figures.h"
 #include "experiments/report/sweep_table.h"
 #include "experiments/sweep/sweep_manifest.h"
-#include "experiments/sweep/toml_text.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
+#include "io/number_text.h"
 
 namespace overtake::experiments {
 namespace {
@@ -29,12 +29,13 @@ FigureSettings FigureSettingsFromRun(const SweepManifest& m, const fs::path& run
   try {
     config::Config c = config::Config::FromFile(run_folder / "config.toml");
     std::string context;
-    if (!InGrid(m, "traffic.flow")) context += "flow " + NumberText(c.Number("traffic.flow", 6)) + " veh/min, ";
+    if (!InGrid(m, "traffic.flow")) context += "flow " + io::NumberText(c.Number("traffic.flow", 6)) + " veh/min, ";
     if (!InGrid(m, "traffic.penetration")) {
-      context += "penetration " + NumberText(c.Number("traffic.penetration", 0.25)) + ", ";
+      context += "penetration " + io::NumberText(c.Number("traffic.penetration", 0.25)) + ", ";
     }
     const double duration = c.Number("sim.duration", 3600), warmup = c.Number("sim.warmup", 300);
-    context += NumberText(duration) + " s per run (" + NumberText(std::max(0.0, duration - warmup)) + " s measured)";
+    context += io::NumberText(duration) + " s per run (" + io::NumberText(std::max(0.0, duration - warmup)) +
+               " s measured)";
     settings.context = context;
     settings.control_period_ms = 1000.0 * c.Number("control.period", 0.5);
   } catch (const std::exception&) {
@@ -70,7 +71,7 @@ SweepReportSummary WriteSweepReport(const fs::path& sweep_dir) {
   const std::vector<Figure> figures = DrawSweepFigures(report_dir, aggregate, settings, &summary.problems);
   for (const Figure& f : figures) summary.figures.push_back((report_dir / f.file).string());
   summary.report_md = report_dir / "report.md";
-  sim::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems));
+  io::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems));
   return summary;
 }
 

@@ -2,10 +2,9 @@
 
 #include <exception>
 
-#include "experiments/report/csv_text.h"
 #include "experiments/report/run_metrics.h"
 #include "experiments/sweep/toml_text.h"
-#include "sim/outputs.h"
+#include "io/csv.h"
 
 namespace overtake::experiments {
 
@@ -34,14 +33,14 @@ SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir, const SweepMan
 void WriteSummaryCsv(const std::filesystem::path& path, const SweepTable& table) {
   std::vector<std::string> header = AxisLabels(table.grid);
   for (const MetricColumn& c : MetricColumns()) header.push_back(c.name);
-  std::string text = CsvLine(header);
+  io::CsvFile csv(path, header);
   for (const SweepRow& row : table.rows) {
     std::vector<std::string> cells;
     for (const Assignment& a : row.point.values) cells.push_back(DisplayText(a.value));
-    for (double x : row.metrics) cells.push_back(CsvNumber(x));
-    text += CsvLine(cells);
+    for (double x : row.metrics) cells.push_back(io::CsvRounded(x, kReportDigits));
+    csv.Row(cells);
   }
-  sim::AtomicWriteFile(path, text);
+  csv.Commit();
 }
 
 }  // namespace overtake::experiments

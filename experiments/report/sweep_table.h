@@ -25,6 +25,10 @@ struct SweepTable {
 // metrics.json (e.g. run by a Slurm array); failed and stale points are listed as missing.
 SweepTable ReadSweepTable(const std::filesystem::path& sweep_dir, const SweepManifest& manifest);
 
+// Significant digits of the numbers in summary.csv and aggregate.csv (tables to read; the
+// run folders keep every digit).
+inline constexpr int kReportDigits = 6;
+
 // Header: the grid labels (AxisLabels), then MetricColumns() names; NaN as an empty cell.
 void WriteSummaryCsv(const std::filesystem::path& path, const SweepTable& table);
 

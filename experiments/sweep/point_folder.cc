@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
 
 namespace overtake::experiments {
 namespace {
@@ -45,7 +45,7 @@ PointStatus ExistingResult(const PointCommand& command) {
 
 void PreparePointFolder(const PointCommand& command) {
   fs::create_directories(command.folder);
-  sim::AtomicWriteFile(command.folder / "point.json", CommandRecord(command));
+  io::AtomicWriteFile(command.folder / "point.json", CommandRecord(command));
 }
 
 }  // namespace overtake::experiments

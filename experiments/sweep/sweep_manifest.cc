@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/sweep/toml_text.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
 
 namespace overtake::experiments {
 namespace {
@@ -38,7 +38,7 @@ void WriteSweepManifest(const std::filesystem::path& path, const SweepManifest& 
   const json doc = {{"format", kFormat},           {"sweep_file", m.spec.source.string()},
                     {"base", m.spec.base.string()}, {"grid", grid},
                     {"set", fixed},                {"points", points}};
-  sim::AtomicWriteFile(path, doc.dump(2) + "\n");
+  io::AtomicWriteFile(path, doc.dump(2) + "\n");
 }
 
 SweepManifest ReadSweepManifest(const std::filesystem::path& path) {

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "experiments/sweep/toml_text.h"
+#include "io/number_text.h"
 
 namespace overtake::experiments {
 namespace {
@@ -20,13 +21,15 @@ namespace fs = std::filesystem;
 // A scalar (number, boolean, string) as TOML text, or "" for anything else.
 std::string ScalarText(const toml::node& node) {
   if (const auto* v = node.as_integer()) return std::to_string(v->get());
-  if (const auto* v = node.as_floating_point()) return NumberText(v->get());
+  if (const auto* v = node.as_floating_point()) return io::NumberText(v->get());
   if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
   if (const auto* v = node.as_string()) return QuotedString(v->get());
   return "";
 }
 
 // Any value as TOML text (arrays of scalars included, e.g. traffic.scenario); "" for tables.
+// An array is "[a, b]" of its items' ScalarText rather than toml++'s "[ a, b ]" with 17-digit
+// floats: the text is recorded in point.json, and another text would make earlier results stale.
 std::string ValueText(const toml::node& node) {
   if (const auto* array = node.as_array()) {
     std::string out = "[";

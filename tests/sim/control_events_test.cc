@@ -1,12 +1,8 @@
 // Instance building, the controller (with a test-only fake backend), events, collisions,
-// metrics and outputs on hand-made scenes.
+// and metrics on hand-made scenes (the output files: tests/io).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-
-#include <filesystem>
-#include <fstream>
 
 #include "formulation/instance_io.h"
 #include "sim/collisions.h"
@@ -15,7 +11,6 @@
 #include "sim/events.h"
 #include "sim/instance_builder.h"
 #include "sim/metrics.h"
-#include "sim/outputs.h"
 #include "sim/selection.h"
 #include "tests/sim/scene_builders.h"
 
@@ -339,30 +334,6 @@ TEST(Demand, RateAndPenetration) {
   EXPECT_EQ(sc[1].dir, kBackward);
   EXPECT_DOUBLE_EQ(sc[1].desired_speed, 6);
   EXPECT_THROW(ParseScenario({"car:ab:1:1"}), config::ConfigError);
-}
-
-TEST(Outputs, AtomicWriteAndUncommittedCsvLeavesOldFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("overtake_sim_out_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  AtomicWriteFile(dir / "m.json", "old\n");
-  {
-    CsvFile f(dir / "m.json", {"a", "b"});
-    f.Row({"1", Cell("x,y")});
-  }  // not committed: the earlier file stays
-  std::ifstream in(dir / "m.json");
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "old");
-  {
-    CsvFile f(dir / "e.csv", {"a"});
-    f.Row({"1"});
-    f.Commit();
-  }
-  EXPECT_TRUE(std::filesystem::exists(dir / "e.csv"));
-  size_t files = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 2u);  // no temp files left
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
