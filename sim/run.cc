@@ -226,6 +226,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   m["backend"] = backend_name;
   m["seed"] = settings.run.seed;
   m["lane_changes_refused"] = lane_changes_refused;
+  m["format"] = "overtake-metrics/1";
   nlohmann::json col = nlohmann::json::array();
   for (const Collision& c : collisions.all())
     col.push_back({{"time_s", c.time}, {"a", c.a}, {"b", c.b}, {"involved", c.Involved()}, {"source", c.source},

@@ -25,6 +25,14 @@ json ReadJson(const std::filesystem::path& path, bool required) {
   }
 }
 
+// Throws "<path>: format: expected "overtake-metrics/1", got ..." unless `doc` carries that tag.
+void CheckFormat(const json& doc, const std::filesystem::path& path) {
+  const json* format = doc.is_object() && doc.contains("format") ? &doc.at("format") : nullptr;
+  if (format != nullptr && format->is_string() && format->get<std::string>() == kMetricsFormat) return;
+  throw std::runtime_error(path.string() + ": format: expected \"" + kMetricsFormat + "\", got " +
+                           (format != nullptr ? format->dump() : "no format (written by an older overtake?)"));
+}
+
 double NumberAt(const json& doc, const char* pointer) {
   const json::json_pointer p(pointer);
   if (!doc.contains(p) || !doc.at(p).is_number()) return std::numeric_limits<double>::quiet_NaN();
@@ -69,6 +77,7 @@ std::size_t MetricIndex(const std::string& name) {
 
 std::vector<double> ReadRunMetrics(const std::filesystem::path& run_folder) {
   const json metrics = ReadJson(run_folder / "metrics.json", true);
+  CheckFormat(metrics, run_folder / "metrics.json");
   json timing = ReadJson(run_folder / "timing.json", false);
   if (timing.contains("solve_ms") && timing["solve_ms"].is_object() && !timing["solve_ms"].empty()) {
     timing["solve"] = timing["solve_ms"].begin().value();

@@ -1,6 +1,6 @@
-// The key metrics of one `overtake simulate` run folder, read from metrics.json and
-// timing.json: one number per column of summary.csv (NaN when null or absent, e.g. the
-// success ratio of a run without attempts).
+// The key metrics of one `overtake simulate` run folder, read from metrics.json (format
+// overtake-metrics/1) and timing.json: one number per column of summary.csv (NaN when null
+// or absent, e.g. the success ratio of a run without attempts).
 #pragma once
 
 #include <filesystem>
@@ -8,6 +8,9 @@
 #include <vector>
 
 namespace overtake::experiments {
+
+// The "format" of metrics.json, written by sim/run.cc.
+inline constexpr const char* kMetricsFormat = "overtake-metrics/1";
 
 struct MetricColumn {
   const char* name;     // column in summary.csv / aggregate.csv
@@ -21,8 +24,9 @@ const std::vector<MetricColumn>& MetricColumns();
 // Index of a column by name; throws std::out_of_range for an unknown name.
 std::size_t MetricIndex(const std::string& name);
 
-// Values in MetricColumns() order. Throws std::runtime_error when metrics.json is
-// missing or unreadable; a missing timing.json leaves the timing columns NaN.
+// Values in MetricColumns() order. Throws std::runtime_error naming the file when
+// metrics.json is missing, unreadable or not overtake-metrics/1; a missing timing.json
+// leaves the timing columns NaN.
 std::vector<double> ReadRunMetrics(const std::filesystem::path& run_folder);
 
 }  // namespace overtake::experiments

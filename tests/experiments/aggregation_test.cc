@@ -24,8 +24,8 @@ fs::path WriteRun(const std::string& name, const std::string& metrics, const std
 
 TEST(RunMetrics, ReadsNestedValuesAndTheBackendsSolveTimes) {
   const fs::path dir = WriteRun("a",
-                                R"({"attempts_per_cav": 1.5, "success_ratio": null, "throughput_per_hour": {"total": 720},
-                                    "cav_collisions": 0})",
+                                R"({"format": "overtake-metrics/1", "attempts_per_cav": 1.5, "success_ratio": null,
+                                    "throughput_per_hour": {"total": 720}, "cav_collisions": 0})",
                                 R"({"wall_s": 3, "solve_ms": {"bnb": {"mean": 1.2, "p50": 0.1, "p99": 40, "max": 90}}})");
   const std::vector<double> m = ReadRunMetrics(dir);
   ASSERT_EQ(m.size(), MetricColumns().size());
@@ -39,6 +39,26 @@ TEST(RunMetrics, ReadsNestedValuesAndTheBackendsSolveTimes) {
 
 TEST(RunMetrics, MissingMetricsIsAnError) {
   EXPECT_THROW(ReadRunMetrics(fs::temp_directory_path() / "overtake_agg_no_such_run"), std::runtime_error);
+}
+
+std::string ErrorOf(const fs::path& run) {
+  try {
+    ReadRunMetrics(run);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunMetrics, AMetricsFileWithoutTheFormatTagIsAnErrorNamingFileAndFormat) {
+  const fs::path untagged = WriteRun("untagged", R"({"attempts_per_cav": 1.5})", "");
+  EXPECT_EQ(ErrorOf(untagged), (untagged / "metrics.json").string() +
+                                   ": format: expected \"overtake-metrics/1\", got no format (written by an older "
+                                   "overtake?)");
+  const fs::path other = WriteRun("other", R"({"format": "overtake-metrics/2", "attempts_per_cav": 1.5})", "");
+  EXPECT_EQ(ErrorOf(other),
+            (other / "metrics.json").string() + ": format: expected \"overtake-metrics/1\", got \"overtake-metrics/2\"");
+  EXPECT_NE(ErrorOf(WriteRun("array", "[1, 2]", "")).find("format: expected"), std::string::npos);
 }
 
 SweepRow Row(const std::string& flow, const std::string& seed, double ratio) {
