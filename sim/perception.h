@@ -24,7 +24,7 @@ Mode ModeFromString(const std::string& mode);  // "single" | "cooperative" | "gl
 // Lane-change intent (a turn signal, seen by whoever sees the vehicle): CAVs decide one after
 // another within a period, most advanced first, and a CAV that already commanded a lane change
 // in this period is known in its new lane to the CAVs deciding after it. Without it, two CAVs
-// that decide at the same instant both switch lanes and meet again (docs/decisions-sim.md).
+// that decide at the same instant both switch lanes and meet again (docs/decisions/sim.md).
 void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent);
 
 // Order in which the CAVs of `scene` decide: by position along their own direction of

@@ -14,7 +14,7 @@ double RegressionSlope(const std::vector<double>& samples);
 //   v̂(j) = clamp(v̂(j-1) + m, 0, v̄)   for 0 < j <= H_a   (m: RegressionSlope(memory), per step)
 //   v̂(j) = v̂(j-1)                     for H_a < j <= H.
 // The paper writes the increment as m·j; with m a per-step slope, m·j would make the
-// speed grow quadratically, so the increment here is m per step (docs/decisions-sim.md).
+// speed grow quadratically, so the increment here is m per step (docs/decisions/sim.md).
 // The memory is sampled once per controller period Ts, so a step of the memory is one
 // prediction step.
 std::vector<double> PredictSpeeds(const std::vector<double>& memory, double v_now, double v_max, int horizon,
