@@ -8,7 +8,8 @@ any value is. Left out, as they depend on the machine and the moment:
   simulated_s are compared);
 - the solve-time columns of the CSV files (`ms` and every `*_ms`, e.g. solves.csv fallback_ms);
 - in XML files, comments (netconvert's "generated on" line); and the folder's own path
-  wherever it appears (B's path is read as A's).
+  wherever it appears (B's path is read as A's);
+- simulate.log (a sweep point's stderr: the progress line and the wall time).
 `format` in metrics.json is compared only when both runs have it (older runs have none).
 Prints every difference (at most 10 per file) and exits 1 when there is one, else 0.
 """
@@ -130,11 +131,15 @@ def compare_xml(pa, pb, folder_a, folder_b, out):
     walk(load(pa, folder_a), load(pb, folder_b), "")
 
 
+LEFT_OUT = {"simulate.log"}
+
+
 def files_below(folder):
     names = set()
     for root, _, files in os.walk(folder):
         for f in files:
-            names.add(os.path.relpath(os.path.join(root, f), folder))
+            if f not in LEFT_OUT:
+                names.add(os.path.relpath(os.path.join(root, f), folder))
     return names
 
 
