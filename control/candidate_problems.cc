@@ -1,5 +1,6 @@
 #include "control/candidate_problems.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "control/coverage.h"
@@ -34,9 +35,9 @@ void KeepHeadOnTime(const Situation& s, double time, formulation::Instance& inst
     formulation::Vehicle& v = instance.vehicles[p];
     const bool known_oncoming = p < static_cast<int>(s.selected.size()) &&
                                 s.selected[p].lane == formulation::kOncomingLane &&
-                                s.selected[p].track.state.dir != s.ego.dir;
+                                s.selected[p].track.state.dir != s.ego.dir && s.selected[p].z >= 0;
     if (!known_oncoming && v.id != kUnseenId) continue;
-    for (int j = 1; j <= instance.horizon; ++j) v.s[j] -= time * (v.v[j] + instance.limits.v_max);
+    v.length += time * (*std::max_element(v.v.begin(), v.v.end()) + instance.limits.v_max);
   }
 }
 

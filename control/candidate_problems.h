@@ -49,10 +49,13 @@ formulation::Instance CommittedProblem(const Situation& situation, const Control
 // The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
 
-// Head-on time: every oncoming vehicle of `instance` (known, or the unseen body) is moved
-// T (v̂q(j) + v̄) closer, so that the paper's margin M0 + ... + (Ml/v̄)(u + v̂q) grows by at
-// least T times the closing speed (u <= v̄): a CAV in the oncoming lane keeps a time-to-
-// collision of T more than the paper's Ml/v̄ (0.5 s) to every oncoming vehicle.
+// Head-on time: every oncoming vehicle of `instance` ahead of the ego (known, or the unseen
+// body) gets T (max_j v̂q(j) + v̄) of extra length on the side facing the ego, so that the
+// paper's margin M0 + ... + (Ml/v̄)(u + v̂q) grows by at least T times the closing speed
+// (u <= v̄): in the oncoming lane the ego keeps a time-to-collision of T more than the
+// paper's Ml/v̄ (0.5 s). Its reference point ŝq (the far end) stays, so no row changes side:
+// moving ŝq instead would carry a close oncoming vehicle to the ego's far side, where (C4)
+// reads "already passed" (a head-on collision in the first step, measured at flow 8).
 void KeepHeadOnTime(const Situation& situation, double time, formulation::Instance& instance);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is

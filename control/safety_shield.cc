@@ -61,6 +61,16 @@ ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& setti
     }
   }
   const LaneGaps driven = GapsIn(s, target_lane);
+  // An oncoming vehicle in the lane driven, closer than the emergency head-on time: brake
+  // (RSS: in a head-on encounter both brake; the one in its own lane at the comfortable rate).
+  const double closing = v0 + driven.head_on_speed;
+  if (driven.head_on < kInf && driven.head_on < closing * settings.emergency_head_on_s) {
+    const double brake = std::max(0.0, v0 - settings.fallback_decel * period);
+    if (target_speed > brake) {
+      target_speed = brake;
+      out.speed_capped = true;
+    }
+  }
   if (driven.ahead < kInf) {
     const double cap = MaxSafeSpeed(driven.ahead, v0, driven.ahead_speed, period, m);
     const double hardest = std::max(0.0, v0 + a_min * period);

@@ -7,7 +7,9 @@
 //  2. no cut-in: the CAV returns to its own lane only with the follower's comfort gap behind
 //     it (FollowerComfortGap at the CAV's speed) and a free gap ahead, unless an oncoming
 //     vehicle is closer than the emergency head-on time, when any physically free gap is taken.
-// A CAV changes lanes only into a gap that is physically free (>= g_min on both sides).
+// A CAV changes lanes only into a gap that is physically free (>= g_min on both sides), and
+// brakes at fallback_decel when an oncoming vehicle in the lane it drives is closer than the
+// emergency head-on time.
 #pragma once
 
 #include "control/safe_distance.h"

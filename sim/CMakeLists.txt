@@ -2,16 +2,16 @@
 # without SUMO (settings from configs, demand, vehicle types, events, collisions, metrics,
 # outputs). overtake_sim: the libsumo side (network, world, the closed loop).
 overtake_add_library(overtake_sim_core overtake::sim_core
-  SOURCES settings.cc events.cc collisions.cc metrics.cc outputs.cc run_outputs.cc demand.cc vehicle_types.cc
+  SOURCES settings.cc events.cc collisions.cc metrics.cc run_outputs.cc demand.cc vehicle_types.cc
           safety_measures.cc attempt_outcomes.cc sumo_ssm.cc
-  DEPS overtake::control overtake::config nlohmann_json::nlohmann_json)
+  DEPS overtake::control overtake::config overtake::io nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)
 find_path(SUMO_INCLUDE_DIR NAMES libsumo/libsumo.h REQUIRED)
 
 overtake_add_library(overtake_sim overtake::sim
   SOURCES network.cc sumo_world.cc closed_loop.cc run.cc
-  DEPS overtake::sim_core overtake::solver_config
+  DEPS overtake::sim_core overtake::solver_config overtake::io
   PRIVATE_DEPS ${SUMOCPP_LIBRARY})
 target_include_directories(overtake_sim PRIVATE ${SUMO_INCLUDE_DIR})
 

@@ -15,6 +15,9 @@
 
 namespace overtake::sim {
 
+// The format tag of metrics.json, checked by every reader (experiments/report/run_metrics.h).
+inline constexpr const char* kMetricsFormat = "overtake-metrics/1";
+
 struct SampleStats {
   int count = 0;
   double mean = 0, std = 0, p50 = 0, p99 = 0, max = 0;

@@ -12,7 +12,9 @@
 #include "sim/choices.h"
 #include "sim/closed_loop.h"
 #include "sim/network.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
+#include "io/csv.h"
+#include "io/number_text.h"
 #include "sim/attempt_outcomes.h"
 #include "sim/run_outputs.h"
 #include "sim/safety_measures.h"
@@ -46,13 +48,14 @@ std::string TimeBudgetNote(const config::Config& config, const SimulationSetting
   } catch (const std::exception&) {
   }
   return "# solve time limit per period: the smaller of control.time_limit_ms = " +
-         Num(settings.control.time_limit_ms) + " and " + key + " = " + backend_limit + ", i.e. " + Num(effective) +
+         io::NumberText(settings.control.time_limit_ms) + " and " + key + " = " + backend_limit + ", i.e. " + io::NumberText(effective) +
          " ms\n";
 }
 
 // metrics.json of a finished loop: the run's metrics, its safety measures and attempt outcomes.
 nlohmann::json RunMetricsJson(const ClosedLoop& loop, const SimulationSettings& settings) {
   nlohmann::json m = loop.metrics().MetricsJson(loop.events().attempts(), loop.collisions());
+  m["format"] = kMetricsFormat;
   m["mode"] = std::string(config::ToString(settings.cav.mode));
   m["profile"] = std::string(config::ToString(settings.control.profile));
   m["backend"] = loop.backend_name();
@@ -88,10 +91,10 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   std::filesystem::create_directories(out);
   const std::string budget = TimeBudgetNote(config, settings, std::string(backend->name()));
   if (options.progress) std::cerr << "simulate: " << budget.substr(2);
-  AtomicWriteFile(out / "config.toml", budget + config.ResolvedToml());
+  io::AtomicWriteFile(out / "config.toml", budget + config.ResolvedToml());
   const std::filesystem::path net_dir = out / "network";
   const std::filesystem::path net = BuildNetwork(settings.road, net_dir);
-  AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
+  io::AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
   RunOutputs outputs(out, options.dump_instances, options.dump_every, settings.road.length);
   nlohmann::json m;
@@ -111,8 +114,8 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   summary.simulated_s = settings.run.duration;
   summary.metrics_json = m.dump(2) + "\n";
   outputs.Commit();
-  AtomicWriteFile(out / "timing.json", timing.dump(2) + "\n");
-  AtomicWriteFile(out / "metrics.json", summary.metrics_json);
+  io::AtomicWriteFile(out / "timing.json", timing.dump(2) + "\n");
+  io::AtomicWriteFile(out / "metrics.json", summary.metrics_json);
   return summary;
 }
 

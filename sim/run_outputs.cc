@@ -37,33 +37,33 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
 }
 
 void RunOutputs::Attempt(const sim::Attempt& a, bool measured, const AttemptSafety& safety) {
-  events_.Row({a.cav, DirName(a.dir), Num(a.start), Num(a.end), Num(a.end - a.start), Num(a.start_s), Num(a.end_s),
+  events_.Row({a.cav, DirName(a.dir), io::CsvNumber(a.start), io::CsvNumber(a.end), io::CsvNumber(a.end - a.start), io::CsvNumber(a.start_s), io::CsvNumber(a.end_s),
                a.outcome, a.success ? "1" : "0", std::to_string(a.ahead_at_start.size()), std::to_string(a.passed),
-               Num(a.min_gap_oncoming), measured ? "1" : "0", a.ended_by, Num(safety.min_ttc),
+               io::CsvNumber(a.min_gap_oncoming), measured ? "1" : "0", a.ended_by, io::CsvNumber(safety.min_ttc),
                std::to_string(safety.conflicts), std::to_string(safety.standoffs)});
 }
 
 void RunOutputs::Solve(double time, const control::VehicleState& cav, const std::string& backend,
                        const formulation::Instance& instance, const control::Decision& d) {
   const std::optional<solvers::Solution>& relaxed = d.relaxed_solution;
-  solves_.Row({Num(time), cav.id, backend, std::string(solvers::ToString(d.solution.status)),
-               Num(d.solution.solve_time_ms), std::to_string(d.solution.nodes), Num(d.solution.objective),
+  solves_.Row({io::CsvNumber(time), cav.id, backend, std::string(solvers::ToString(d.solution.status)),
+               io::CsvNumber(d.solution.solve_time_ms), std::to_string(d.solution.nodes), io::CsvNumber(d.solution.objective),
                std::to_string(static_cast<int>(d.fallback)),
-               relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? Num(relaxed->solve_time_ms) : "",
-               std::to_string(instance.ego.lane), std::to_string(d.target_lane), Num(cav.speed), Num(d.target_speed),
+               relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? io::CsvNumber(relaxed->solve_time_ms) : "",
+               std::to_string(instance.ego.lane), std::to_string(d.target_lane), io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
                std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield)});
   if (!dump_dir_.empty() && solve_count_ % dump_every_ == 0) {
     std::ostringstream name;
     name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav.id << ".json";
-    AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
+    io::AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
   }
   ++solve_count_;
 }
 
 void RunOutputs::Trajectories(double time, const control::Scene& scene) {
   for (const control::VehicleState& v : scene)
-    trajectories_.Row({Num(time), v.id, v.cav ? "cav" : "hdv", DirName(v.dir),
-                       Num(control::Frame{v.dir, road_length_}.S(v.x)), v.opposite ? "1" : "0", Num(v.speed)});
+    trajectories_.Row({io::CsvNumber(time), v.id, v.cav ? "cav" : "hdv", DirName(v.dir),
+                       io::CsvNumber(control::Frame{v.dir, road_length_}.S(v.x)), v.opposite ? "1" : "0", io::CsvNumber(v.speed)});
 }
 
 void RunOutputs::Commit() {

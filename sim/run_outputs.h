@@ -9,7 +9,8 @@
 #include "control/scene.h"
 #include "formulation/instance.h"
 #include "sim/events.h"
-#include "sim/outputs.h"
+#include "io/atomic_file.h"
+#include "io/csv.h"
 #include "sim/safety_measures.h"
 
 namespace overtake::sim {
@@ -28,7 +29,7 @@ class RunOutputs {
   void Commit();
 
  private:
-  CsvFile events_, solves_, trajectories_;
+  io::CsvFile events_, solves_, trajectories_;
   std::filesystem::path dump_dir_;
   int dump_every_;
   long solve_count_ = 0;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/outputs.h"
+#include "io/number_text.h"
 
 namespace overtake::sim {
 namespace {
@@ -54,8 +54,8 @@ bool OwnLaneType(int t) { return t == 1 || t == 2 || t == 3 || t == 18; }
 std::vector<std::string> SsmSumoArguments(const std::filesystem::path& file, double ttc_threshold,
                                           double drac_threshold, double pet_threshold, double range) {
   return {"--device.ssm.measures", "TTC DRAC PET",
-          "--device.ssm.thresholds", Num(ttc_threshold) + " " + Num(drac_threshold) + " " + Num(pet_threshold),
-          "--device.ssm.range", Num(range),
+          "--device.ssm.thresholds", io::NumberText(ttc_threshold) + " " + io::NumberText(drac_threshold) + " " + io::NumberText(pet_threshold),
+          "--device.ssm.range", io::NumberText(range),
           "--device.ssm.file", file.string()};
 }
 
