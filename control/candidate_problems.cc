@@ -30,14 +30,26 @@ void InflateOncoming(const Situation& s, double accel, formulation::Instance& in
   }
 }
 
-void KeepHeadOnTime(const Situation& s, double time, formulation::Instance& instance) {
+void KeepHeadOnTime(double time, formulation::Instance& instance) {
   for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
     formulation::Vehicle& v = instance.vehicles[p];
-    const bool known_oncoming = p < static_cast<int>(s.selected.size()) &&
-                                s.selected[p].lane == formulation::kOncomingLane &&
-                                s.selected[p].track.state.dir != s.ego.dir && s.selected[p].z >= 0;
-    if (!known_oncoming && v.id != kUnseenId) continue;
+    // Oncoming: in the oncoming lane, ahead, and coming closer over the horizon.
+    const bool oncoming = v.lane == formulation::kOncomingLane && v.s.front() >= instance.ego.s &&
+                          v.s.back() < v.s.front() && v.length < kWallLength;
+    if (!oncoming && v.id != kUnseenId) continue;
     v.length += time * (*std::max_element(v.v.begin(), v.v.end()) + instance.limits.v_max);
+  }
+}
+
+void AddReturningOvertakers(const Situation& s, formulation::Instance& instance) {
+  const int known = std::min(static_cast<int>(s.selected.size()), static_cast<int>(s.instance.vehicles.size()));
+  for (int p = 0; p < known; ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOwnLane || c.track.state.dir == s.ego.dir || c.z < 0) continue;
+    formulation::Vehicle copy = s.instance.vehicles[p];  // its prediction, not a shrunk margin
+    copy.id += ".returning";
+    copy.lane = formulation::kOncomingLane;
+    instance.vehicles.push_back(std::move(copy));
   }
 }
 
@@ -53,7 +65,8 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
     AddUnseenVehicle(s, cav, pass);
     InflateOncoming(s, settings.pass_oncoming_accel, pass);
-    KeepHeadOnTime(s, settings.head_on_time, pass);
+    AddReturningOvertakers(s, pass);
+    KeepHeadOnTime(settings.head_on_time, pass);
     out.pass = std::move(pass);
   }
   out.stay = std::move(own);
@@ -64,7 +77,7 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
 formulation::Instance CommittedProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
   formulation::Instance committed = s.instance;
   AddUnseenVehicle(s, cav, committed);
-  KeepHeadOnTime(s, settings.head_on_time, committed);
+  KeepHeadOnTime(settings.head_on_time, committed);
   CloseOncomingLane(committed, committed.horizon, committed.horizon, kReturnWallId);
   return committed;
 }

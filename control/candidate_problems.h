@@ -9,6 +9,9 @@
 //           completes the pass within the horizon (commitment);
 //     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
 //     both keep an extra head-on time to oncoming vehicles (KeepHeadOnTime);
+//     the pass problem also treats an opposite-direction vehicle in the own lane ahead (one
+//     overtaking towards the ego) as in the oncoming lane as well, where it will return, so
+//     that two CAVs never pass towards each other (AddReturningOvertakers);
 //     the pass problem also with every known oncoming vehicle predicted to close in faster,
 //     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
 //     only with room for the prediction errors that accumulate while it runs, so that the
@@ -49,14 +52,17 @@ formulation::Instance CommittedProblem(const Situation& situation, const Control
 // The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
 
-// Head-on time: every oncoming vehicle of `instance` ahead of the ego (known, or the unseen
-// body) gets T (max_j v̂q(j) + v̄) of extra length on the side facing the ego, so that the
+// Head-on time: every oncoming vehicle of `instance` (in the oncoming lane, ahead of the ego
+// and closing in over the horizon; or the unseen body) gets T (max_j v̂q(j) + v̄) of extra length on the side facing the ego, so that the
 // paper's margin M0 + ... + (Ml/v̄)(u + v̂q) grows by at least T times the closing speed
 // (u <= v̄): in the oncoming lane the ego keeps a time-to-collision of T more than the
 // paper's Ml/v̄ (0.5 s). Its reference point ŝq (the far end) stays, so no row changes side:
 // moving ŝq instead would carry a close oncoming vehicle to the ego's far side, where (C4)
 // reads "already passed" (a head-on collision in the first step, measured at flow 8).
-void KeepHeadOnTime(const Situation& situation, double time, formulation::Instance& instance);
+void KeepHeadOnTime(double time, formulation::Instance& instance);
+
+// A copy in the oncoming lane of every opposite-direction vehicle ahead in the own lane.
+void AddReturningOvertakers(const Situation& situation, formulation::Instance& instance);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
 // unlimited or ends at a known oncoming vehicle (which then is the nearest threat).

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""The safety table (docs/safety.md) from the run folders of the safety sweeps.
+
+usage: safety_table.py SWEEP_DIR [SWEEP_DIR ...]   (e.g. out/safety out/safety-paper)
+
+Reads SWEEP_DIR/runs/*/metrics.json and timing.json, groups the runs by (flow, mode, profile)
+and prints a Markdown table: mean over seeds with a 95 % t-interval half-width (n >= 2), and
+then the issue's targets per flow, each marked met or missed with the numbers.
+"""
+import json
+import math
+import pathlib
+import statistics
+import sys
+
+T95 = {2: 12.706, 3: 4.303, 4: 3.182, 5: 2.776, 6: 2.571, 7: 2.447, 8: 2.365, 9: 2.306, 10: 2.262}
+
+COLUMNS = [  # (header, key in metrics.json or timing:..., format)
+    ("attempts/CAV", "attempts_per_cav", "{:.2f}"),
+    ("success", "success_ratio", "{:.2f}"),
+    ("CAV m/s", "mean_speed_cav", "{:.2f}"),
+    ("HDV m/s", "mean_speed_hdv", "{:.2f}"),
+    ("CAV coll.", "cav_collisions", "{:.1f}"),
+    ("conflicts", "conflicts", "{:.1f}"),
+    ("hard brakes (CAV)", "hdv_hard_brakes_cav_caused", "{:.1f}"),
+    ("short aborts", "short_aborts", "{:.1f}"),
+    ("standoffs", "standoffs", "{:.1f}"),
+    ("fallbacks", "fallbacks", "{:.0f}"),
+    ("teleports", "teleports", "{:.1f}"),
+    ("solve p99 ms", "timing:p99", "{:.2f}"),
+]
+
+
+def value(run, key):
+    metrics, timing = run
+    if key == "timing:p99":
+        per = timing.get("solve_ms") or {}
+        return next(iter(per.values()))["p99"] if per else None
+    v = metrics.get(key)
+    return v if isinstance(v, (int, float)) else None
+
+
+def cell(values, fmt):
+    xs = [x for x in values if x is not None and not math.isnan(x)]
+    if not xs:
+        return "–"
+    mean = statistics.fmean(xs)
+    if len(xs) < 2:
+        return fmt.format(mean)
+    half = T95.get(len(xs), 1.96) * statistics.stdev(xs) / math.sqrt(len(xs))
+    return fmt.format(mean) + " ± " + fmt.format(half)
+
+
+def load(dirs):
+    groups = {}
+    for d in dirs:
+        for folder in sorted(pathlib.Path(d, "runs").glob("*")):
+            try:
+                metrics = json.loads((folder / "metrics.json").read_text())
+                timing = json.loads((folder / "timing.json").read_text())
+            except (OSError, ValueError):
+                continue
+            config = (folder / "config.toml").read_text()
+            flow = next(float(l.split("=")[1]) for l in config.splitlines() if l.strip().startswith("flow ="))
+            mode = metrics.get("mode")
+            profile = metrics.get("profile", "paper")
+            label = mode if mode in ("sumo-lc2013", "no-overtake") else f"{mode} ({profile})"
+            groups.setdefault((flow, label), []).append((metrics, timing))
+    return groups
+
+
+def mean_of(groups, flow, label, key):
+    xs = [value(r, key) for r in groups.get((flow, label), [])]
+    xs = [x for x in xs if x is not None]
+    return statistics.fmean(xs) if xs else None
+
+
+def main():
+    groups = load(sys.argv[1:])
+    order = ["single (safe)", "cooperative (safe)", "global (safe)", "sumo-lc2013", "no-overtake",
+             "single (paper)", "cooperative (paper)", "global (paper)"]
+    print("| flow | mode | seeds | " + " | ".join(h for h, _, _ in COLUMNS) + " |")
+    print("|---" * (3 + len(COLUMNS)) + "|")
+    flows = sorted({f for f, _ in groups})
+    for flow in flows:
+        for label in order:
+            runs = groups.get((flow, label))
+            if not runs:
+                continue
+            cells = [cell([value(r, k) for r in runs], fmt) for _, k, fmt in COLUMNS]
+            print(f"| {flow:g} | {label} | {len(runs)} | " + " | ".join(cells) + " |")
+    print()
+    print("Targets (safe profile, mean over seeds):")
+    for flow in flows:
+        notes = []
+        for mode in ("single", "cooperative", "global"):
+            label = f"{mode} (safe)"
+            if (flow, label) not in groups:
+                continue
+            runs = groups[(flow, label)]
+            totals = {k: sum(value(r, k) or 0 for r in runs) for k in
+                      ("cav_collisions", "standoffs", "teleports", "hdv_hard_brakes_cav_caused", "short_aborts",
+                       "attempts")}
+            bad = [f"{k} {v:g}" for k, v in totals.items() if k != "attempts" and k != "short_aborts" and v > 0]
+            if totals["attempts"] and totals["short_aborts"] / totals["attempts"] > 0.02:
+                bad.append(f"short aborts {totals['short_aborts'] / totals['attempts']:.1%}")
+            conflicts = mean_of(groups, flow, label, "conflicts")
+            lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
+            if conflicts is not None and lc_conflicts is not None and conflicts > lc_conflicts:
+                bad.append(f"conflicts {conflicts:.1f} > sumo-lc2013 {lc_conflicts:.1f}")
+            cav = mean_of(groups, flow, label, "mean_speed_cav")
+            lc = mean_of(groups, flow, "sumo-lc2013", "mean_speed_cav")
+            if cav is not None and lc is not None and cav < lc:
+                bad.append(f"CAV speed {cav:.2f} < sumo-lc2013 {lc:.2f}")
+            hdv = mean_of(groups, flow, label, "mean_speed_hdv")
+            ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
+            if hdv is not None and ref and hdv < 0.98 * ref:
+                bad.append(f"HDV speed {hdv:.2f} < 98 % of no-overtake {ref:.2f}")
+            ratio = mean_of(groups, flow, label, "success_ratio")
+            if mode != "single" and ratio is not None and ratio < 0.8:
+                bad.append(f"success ratio {ratio:.2f} < 0.8")
+            notes.append(f"{mode}: " + ("met" if not bad else "missed (" + "; ".join(bad) + ")"))
+        print(f"- flow {flow:g}: " + " · ".join(notes))
+
+
+if __name__ == "__main__":
+    main()
