@@ -41,16 +41,10 @@ void KeepHeadOnTime(double time, formulation::Instance& instance) {
   }
 }
 
-void AddReturningOvertakers(const Situation& s, formulation::Instance& instance) {
-  const int known = std::min(static_cast<int>(s.selected.size()), static_cast<int>(s.instance.vehicles.size()));
-  for (int p = 0; p < known; ++p) {
-    const Selected& c = s.selected[p];
-    if (c.lane != formulation::kOwnLane || c.track.state.dir == s.ego.dir || c.z < 0) continue;
-    formulation::Vehicle copy = s.instance.vehicles[p];  // its prediction, not a shrunk margin
-    copy.id += ".returning";
-    copy.lane = formulation::kOncomingLane;
-    instance.vehicles.push_back(std::move(copy));
-  }
+bool OvertakerComing(const Situation& s) {
+  for (const Selected& c : s.selected)
+    if (c.lane == formulation::kOwnLane && c.track.state.dir != s.ego.dir && c.z >= 0) return true;
+  return false;
 }
 
 OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
@@ -58,14 +52,14 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
   formulation::Instance own = s.instance;
   out.shrunk_rows = ShrinkOwnLaneMargins(own, StayAndBrakePlan(own, settings.stay_decel));
   const int H = own.horizon;
-  if (const Selected* leader = OwnLaneLeader(s)) {
+  const Selected* leader = OwnLaneLeader(s);
+  if (leader && !OvertakerComing(s)) {
     const int index = static_cast<int>(leader - s.selected.data());
     formulation::Instance pass = own;
     CloseOncomingLane(pass, H, H, kReturnWallId);
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
     AddUnseenVehicle(s, cav, pass);
     InflateOncoming(s, settings.pass_oncoming_accel, pass);
-    AddReturningOvertakers(s, pass);
     KeepHeadOnTime(settings.head_on_time, pass);
     out.pass = std::move(pass);
   }

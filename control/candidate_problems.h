@@ -9,9 +9,10 @@
 //           completes the pass within the horizon (commitment);
 //     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
 //     both keep an extra head-on time to oncoming vehicles (KeepHeadOnTime);
-//     the pass problem also treats an opposite-direction vehicle in the own lane ahead (one
-//     overtaking towards the ego) as in the oncoming lane as well, where it will return, so
-//     that two CAVs never pass towards each other (AddReturningOvertakers);
+//     no pass problem while an opposite-direction vehicle is ahead in the own lane (one
+//     overtaking towards the ego): it yields, so that two CAVs never pass towards each other
+//     (each predicts the other to stay in its oncoming lane, and the first one out is left
+//     with no own-lane gap to return to: a head-on standoff, measured at flow 4);
 //     the pass problem also with every known oncoming vehicle predicted to close in faster,
 //     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
 //     only with room for the prediction errors that accumulate while it runs, so that the
@@ -37,7 +38,8 @@ inline constexpr const char* kUnseenId = "unseen_oncoming";
 
 struct OwnLaneProblems {
   formulation::Instance stay;
-  std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader
+  std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader, or
+                                              // while an overtaker comes towards the ego
   int shrunk_rows = 0;                         // own-lane rows moved by ShrinkOwnLaneMargins
 };
 
@@ -61,8 +63,8 @@ void InflateOncoming(const Situation& situation, double accel, formulation::Inst
 // reads "already passed" (a head-on collision in the first step, measured at flow 8).
 void KeepHeadOnTime(double time, formulation::Instance& instance);
 
-// A copy in the oncoming lane of every opposite-direction vehicle ahead in the own lane.
-void AddReturningOvertakers(const Situation& situation, formulation::Instance& instance);
+// True when an opposite-direction vehicle is ahead of the ego in its own lane.
+bool OvertakerComing(const Situation& situation);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
 // unlimited or ends at a known oncoming vehicle (which then is the nearest threat).

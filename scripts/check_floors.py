@@ -2,8 +2,9 @@
 """Checks the include direction of the floors (README, "Layout").
 
 Floors, lowest first: formulation, config, io; solvers; control; sim; experiments; cli.
-A file may include its own folder and folders of lower floors, never a higher floor or
-another folder of its own floor; control/ includes neither config/ nor libsumo, and only
+Within the first floor io comes first (it includes nothing of the project; config writes its
+numbers with io). A file may include its own folder and folders of lower floors, never a
+higher floor or another folder of its own floor; control/ includes neither config/ nor libsumo, and only
 sim/ includes libsumo. tests/, benchmarks/, data/ and scripts/ may include anything.
 Prints each violation as `file:line: includes X (floor N) from floor M` and exits 1 if any.
 """
@@ -11,7 +12,7 @@ import pathlib
 import re
 import sys
 
-FLOORS = {"formulation": 1, "config": 1, "io": 1, "solvers": 2, "control": 3, "sim": 4, "experiments": 5, "cli": 6}
+FLOORS = {"io": 0, "formulation": 1, "config": 1, "solvers": 2, "control": 3, "sim": 4, "experiments": 5, "cli": 6}
 FORBIDDEN = {("control", "config")}  # beyond the floor order: control takes plain settings structs
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 

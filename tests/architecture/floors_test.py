@@ -28,7 +28,8 @@ def main():
         "solvers includes sim": {"solvers/a.cc": '#include "sim/run.h"\n'},
         "control includes config": {"control/a.h": '#include "config/config.h"\n'},
         "control includes libsumo": {"control/a.cc": "#include <libsumo/libsumo.h>\n"},
-        "formulation includes io (same floor)": {"formulation/a.cc": '#include "io/atomic_file.h"\n'},
+        "formulation includes config (same floor)": {"formulation/a.cc": '#include "config/config.h"\n'},
+        "io includes config": {"io/a.cc": '#include "config/config.h"\n'},
     }
     for name, files in cases.items():
         result = planted(files)
