@@ -76,6 +76,22 @@ void DropExpired(std::map<Key, size_t>& open, const std::vector<Episode>& all, d
     it = time - step - all[it->second].last >= gap - kEps ? open.erase(it) : std::next(it);
 }
 
+// The open episode of `key`, or a new one started at `time` (named by `init`).
+template <class Key, class Episode, class Init>
+Episode& OpenEpisode(std::map<Key, size_t>& open, std::vector<Episode>& all, const Key& key, double time,
+                     bool measured, Init init) {
+  auto it = open.find(key);
+  if (it == open.end()) {
+    Episode e;
+    init(e);
+    e.start = time;
+    e.measured = measured;
+    it = open.emplace(key, all.size()).first;
+    all.push_back(std::move(e));
+  }
+  return all[it->second];
+}
+
 const char* KindName(ConflictKind k) { return k == ConflictKind::kOwnLane ? "own_lane" : "head_on"; }
 
 }  // namespace
@@ -151,20 +167,13 @@ void SafetyMonitor::UpdateConflicts(double time, const Scene& scene, const std::
     }
     if (p.ttc > s_.ttc_threshold) continue;
     const PairKey key = Key(p.a, p.b);
-    auto open = open_conflicts_.find(key);
-    if (open == open_conflicts_.end()) {
-      ConflictEpisode e;
-      e.a = p.a;
-      e.b = p.b;
-      e.a_cav = by_id.at(p.a)->cav;
-      e.b_cav = by_id.at(p.b)->cav;
-      e.kind = p.kind;
-      e.start = time;
-      e.measured = measured;
-      open = open_conflicts_.emplace(key, conflicts_.size()).first;
-      conflicts_.push_back(std::move(e));
-    }
-    ConflictEpisode& e = conflicts_[open->second];
+    ConflictEpisode& e = OpenEpisode(open_conflicts_, conflicts_, key, time, measured, [&](ConflictEpisode& c) {
+      c.a = p.a;
+      c.b = p.b;
+      c.a_cav = by_id.at(p.a)->cav;
+      c.b_cav = by_id.at(p.b)->cav;
+      c.kind = p.kind;
+    });
     e.last = time;
     if (p.ttc < e.min_ttc) {
       e.min_ttc = p.ttc;
@@ -238,16 +247,7 @@ void SafetyMonitor::UpdateHardBrakes(double time, const Scene& previous, const S
     if (p == before.end()) continue;
     const double drop = p->second->speed - v.speed;
     if (!(drop > s_.hdv_comfort_decel * s_.step + s_.brake_tolerance)) continue;
-    auto open = open_brakes_.find(v.id);
-    if (open == open_brakes_.end()) {
-      HardBrake b;
-      b.hdv = v.id;
-      b.start = time;
-      b.measured = measured;
-      open = open_brakes_.emplace(v.id, brakes_.size()).first;
-      brakes_.push_back(std::move(b));
-    }
-    HardBrake& b = brakes_[open->second];
+    HardBrake& b = OpenEpisode(open_brakes_, brakes_, v.id, time, measured, [&](HardBrake& e) { e.hdv = v.id; });
     b.last = time;
     b.max_decel = std::max(b.max_decel, drop / s_.step);
     if (!b.cav_caused()) {
@@ -274,16 +274,7 @@ void SafetyMonitor::UpdateStandoffs(double time, const Scene& scene, bool measur
   for (const VehicleState& v : scene) {
     on_road.insert(v.id);
     if (!v.cav || !v.opposite || !(v.speed < s_.standoff_speed)) continue;
-    auto open = open_standoffs_.find(v.id);
-    if (open == open_standoffs_.end()) {
-      Standoff so;
-      so.cav = v.id;
-      so.start = time;
-      so.measured = measured;
-      open = open_standoffs_.emplace(v.id, standoffs_.size()).first;
-      standoffs_.push_back(std::move(so));
-    }
-    Standoff& so = standoffs_[open->second];
+    Standoff& so = OpenEpisode(open_standoffs_, standoffs_, v.id, time, measured, [&](Standoff& e) { e.cav = v.id; });
     so.last = time;
     so.duration += s_.step;
   }
