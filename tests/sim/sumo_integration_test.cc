@@ -53,8 +53,13 @@ std::vector<std::string> With(std::vector<std::string> base, const std::vector<s
   return base;
 }
 
+// The scenes that need a pass run in global mode: under the safe profile (the default) a lone
+// CAV never pulls out in single or cooperative mode, since a pass must complete within the
+// sight distance that its leader leaves it (docs/decisions/sim.md, "Sight distance").
+const std::string kGlobal = "cav.mode=\"global\"";
+
 TEST(SumoClosedLoop, OvertakesOneSlowHdvOnAClearRoad) {
-  const nlohmann::json m = Simulate("clear", With(kScene, {"sim.duration=60",
+  const nlohmann::json m = Simulate("clear", With(kScene, {"sim.duration=60", kGlobal,
                                                            R"(traffic.scenario=["cav:ab:50:12", "hdv:ab:120:6"])"}));
   ASSERT_FALSE(m.empty());
   EXPECT_EQ(m["attempts"], 1);
@@ -74,7 +79,7 @@ TEST(SumoClosedLoop, WaitsForDenseOncomingTrafficThenOvertakes) {
   std::string scenario = R"(traffic.scenario=["cav:ab:50:10", "hdv:ab:100:6")";
   for (int i = 0; i < 8; ++i) scenario += ", \"hdv:ba:" + std::to_string(1600 + 40 * i) + ":10\"";
   scenario += "]";
-  const nlohmann::json m = Simulate("dense", With(kScene, {"sim.duration=90", scenario}));
+  const nlohmann::json m = Simulate("dense", With(kScene, {"sim.duration=90", kGlobal, scenario}));
   ASSERT_FALSE(m.empty());
   EXPECT_GE(m["successes"].get<int>(), 1);
   EXPECT_EQ(m["cav_collisions"], 0);
@@ -107,9 +112,10 @@ INSTANTIATE_TEST_SUITE_P(Modes, MixedTraffic, ::testing::Values("single", "coope
 // (SIGABRT, MSCFModel::maximumSafeStopSpeedEuler: h <= g + NUMERICAL_EPS): SUMO's own
 // opposite-overtaking evaluation of a CAV staying in the oncoming lane gave a NaN distance.
 // CAVs that stay there now hold the lane with a TraCI request (docs/decisions/sim.md).
+// The paper's profile: in single mode the safe profile never enters the oncoming lane.
 TEST(SumoClosedLoop, HighFlowDoesNotAbortInSumo) {
   const nlohmann::json m = Simulate("high_flow", {"sim.duration=200", "sim.warmup=0", "traffic.flow=12",
-                                                  "cav.mode=\"single\"", "sim.seed=2",
+                                                  "cav.mode=\"single\"", "sim.seed=2", "control.profile=\"paper\"",
                                                   "sim.trajectory_interval=0"},
                                     "experiments/configs/paper.toml");
   ASSERT_FALSE(m.empty());
@@ -122,9 +128,11 @@ TEST(SumoClosedLoop, HighFlowDoesNotAbortInSumo) {
 // Regression: this run had 7 CAV rear-end collisions into standing queues and 107 refused
 // lane changes (control.halted_leader_block and control.cautious_leaders off): SUMO refuses a change to the opposite lane behind a leader halting >= 1 s, and
 // the MPC had planned exactly that swerve. The instance now blocks the oncoming lane then.
+// The paper's controller made those swerves: the regression runs with its profile.
 TEST(SumoClosedLoop, HighFlowNoRearEndIntoStandingQueue) {
   const nlohmann::json m = Simulate("high_flow_queue", {"sim.duration=470", "sim.warmup=0", "traffic.flow=12",
                                                         "cav.mode=\"single\"", "sim.seed=2",
+                                                        "control.profile=\"paper\"",
                                                         "sim.trajectory_interval=0"},
                                     "experiments/configs/paper.toml");
   ASSERT_FALSE(m.empty());
