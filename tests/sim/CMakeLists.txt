@@ -5,4 +5,7 @@ overtake_add_test(sim_events_metrics_test SOURCES events_metrics_test.cc LIBS ov
 overtake_add_test(sim_safety_measures_test SOURCES safety_measures_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 if(TARGET overtake_sim)
   overtake_add_cli_test(sim_sumo_integration_test SOURCES sumo_integration_test.cc LABELS sumo TIMEOUT 900)
+  # Hand-built scenes for the safe profile's mechanisms and a regression run (about 20 s).
+  overtake_add_cli_test(sim_safe_controller_scenes_test SOURCES safe_controller_scenes_test.cc
+                        LIBS overtake::control LABELS sumo TIMEOUT 180)
 endif()
