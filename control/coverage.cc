@@ -32,8 +32,8 @@ double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& cover
   double reach = start;
   for (const auto& [near, far] : spans)
     if (near <= reach + 1e-6) reach = std::max(reach, far);
-  if (reach >= road_length - 1e-6) return kUnlimitedSight;
-  return reach - start;
+  // Vehicles enter at the road end: a cover that reaches it ends there.
+  return std::min(reach, road_length) - start;
 }
 
 }  // namespace overtake::control

@@ -26,7 +26,9 @@ std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene
 // Sight distance of `ego` at `now` in its oncoming lane (physical lane 1 - dir): the length of
 // the stretch ahead of its front, along its direction, covered without a hole by `covers`.
 // A cover seen at t < now is shortened by unseen_speed (now - t) at its far end, for a vehicle
-// that may have entered it since. Returns +inf when the covered stretch reaches the road end.
+// that may have entered it since. A stretch that reaches the road end ends there: vehicles
+// enter the road at its end (measured: a CAV passing 110 m before the end met a vehicle that
+// entered there, and stood in the oncoming lane).
 double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& covers, double road_length, double now,
                      double unseen_speed);
 

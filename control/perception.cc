@@ -84,6 +84,8 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
   if (settings_.mode == Mode::kGlobal) {
     for (const auto& [id, t] : global_.tracks())
       if (id != cav.id) k.tracks.push_back(t);
+    // Everything on the road is known; what enters at the road end is not, yet.
+    k.oncoming_sight = road_length_ - Frame{cav.dir, road_length_}.S(cav.x);
     return k;
   }
   // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.

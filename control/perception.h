@@ -38,7 +38,8 @@ class Perception {
   void Sense(double time, const Scene& scene);
   // What `cav` knows at `time` (the time of the last Sense): the known vehicles aged to
   // `time`, and its sight distance in the oncoming lane (coverage.h) from its own sensors
-  // and, in cooperative mode, the covers of the messages it received (global: unlimited).
+  // and, in cooperative mode, the covers of the messages it received (global: the whole road,
+  // up to its end, where unseen vehicles enter).
   struct Knowledge {
     std::vector<Track> tracks;
     double oncoming_sight = kUnlimitedSight;

@@ -255,8 +255,10 @@ void SafetyMonitor::UpdateHardBrakes(double time, const Scene& previous, const S
         b.cav = c->first;
         b.cav_lane_change_time = c->second;
       } else if (b.facing_cav.empty()) {
-        const VehicleState* ahead = NearestAhead(v, scene);
-        if (ahead != nullptr && ahead->cav && ahead->dir != v.dir) b.facing_cav = ahead->id;
+        // Facing an oncoming CAV in its lane, after the step or before it (a CAV that left the
+        // HDV's lane in this very step made it brake all the same).
+        for (const VehicleState* ahead : {NearestAhead(v, scene), NearestAhead(*p->second, previous)})
+          if (b.facing_cav.empty() && ahead != nullptr && ahead->cav && ahead->dir != v.dir) b.facing_cav = ahead->id;
       }
     }
   }
