@@ -1,4 +1,5 @@
-// overtake backends: the registered backends, their exactness and settings.
+// overtake backends: the registered backends, their exactness and settings (a choice setting
+// with its options).
 #include <iomanip>
 #include <iostream>
 
@@ -14,10 +15,14 @@ void AddBackendsCommand(CLI::App& app) {
     for (const solvers::BackendInfo& info : solvers::ListBackends()) {
       std::cout << info.name << (info.name == fallback ? " (default)" : "") << "  [" << info.exactness << "]\n"
                 << "  " << info.description << "\n";
-      for (const solvers::SettingDescription& s : info.settings)
+      for (const solvers::SettingDescription& s : info.settings) {
         std::cout << "    solver." << info.name << "." << std::left << std::setw(22) << s.name << " "
                   << std::setw(8) << s.type << " default " << std::setw(8) << s.default_value << "  " << s.help
                   << "\n";
+        // A choice: one line per option, its name as a config writes it and what it does.
+        for (const auto& option : s.options)
+          std::cout << "        " << std::setw(10) << option.name << " " << option.help << "\n";
+      }
     }
   });
 }

@@ -1,7 +1,7 @@
 # The backend interface, statuses and settings every backend builds on.
 overtake_add_library(overtake_solvers_api overtake::solvers_api
-  SOURCES status.cc solution.cc settings.cc backend.cc
-  DEPS overtake::formulation)
+  SOURCES status.cc solution.cc settings.cc search_limits.cc backend.cc
+  DEPS overtake::formulation overtake::config)
 
 # Backends, one directory each (qp/ is the project's QP solver they share).
 overtake_add_subdirectories()

@@ -1,6 +1,6 @@
-// The common skeleton of a backend configured by a plain settings struct S (with a
-// `time_limit_ms` field, Fields() and IsValid(why)): holds the settings and reports the
-// backend's own time limit. Backends derive from it and implement name(), IsExact() and
+// The common skeleton of a backend configured by a plain settings struct S (with
+// Fields(), IsValid(why) and TimeLimitMs()): holds the settings and reports the backend's
+// own time limit. Backends derive from it and implement name(), IsExact() and
 // SolveValidated().
 #pragma once
 
@@ -17,7 +17,7 @@ class ConfiguredBackend : public Backend {
   const Settings& settings() const { return settings_; }
 
  protected:
-  double TimeLimitMs() const override { return settings_.time_limit_ms; }
+  double TimeLimitMs() const override { return settings_.TimeLimitMs(); }
 
   Settings settings_;
 };

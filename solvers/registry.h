@@ -14,6 +14,7 @@ namespace overtake::solvers {
 
 struct SettingDescription {
   std::string name, type, default_value, help;
+  std::vector<config::ErasedChoiceField::Option> options;  // a choice's options (name, help), else empty
 };
 
 struct BackendInfo {

@@ -23,8 +23,11 @@ RegistryEntry MakeEntry(std::string name, std::string exactness, std::string des
   entry.info.exactness = std::move(exactness);
   entry.info.description = std::move(description);
   typename B::Settings defaults;
-  for (const SettingField& f : defaults.Fields())
-    entry.info.settings.push_back({f.name, std::string(f.TypeName()), f.ValueText(), f.help});
+  for (const SettingField& f : defaults.Fields()) {
+    SettingDescription d{f.name, std::string(f.TypeName()), f.ValueText(), f.help, {}};
+    if (const config::ErasedChoiceField* choice = f.Choice()) d.options = choice->options;
+    entry.info.settings.push_back(std::move(d));
+  }
   entry.create = [name](const SettingValues& values) -> std::unique_ptr<Backend> {
     typename B::Settings settings;
     const std::string prefix = "solver." + name + ".";

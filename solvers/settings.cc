@@ -14,31 +14,40 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
+// The plain 6-digit form when it reads back exactly, else the shortest text that does (so
+// resolved configs are lossless).
+std::string NumberText(double x) {
+  std::ostringstream out;
+  out << x;
+  const std::string plain = out.str();
+  double back = 0.0;
+  const auto read = std::from_chars(plain.data(), plain.data() + plain.size(), back);
+  if ((read.ec == std::errc() && back == x) || !std::isfinite(x)) return plain;
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  return std::string(buffer, end);
+}
+
 }  // namespace
 
+bool RejectSetting(std::string* why, std::string_view field, std::string_view expected, double got) {
+  *why = std::string(field) + ": expected " + std::string(expected) + ", got " + NumberText(got);
+  return false;
+}
+
 std::string SettingField::ValueText() const {
-  return std::visit(Overloaded{[](double* x) {
-                                 // The plain 6-digit form when it reads back exactly, else the
-                                 // shortest text that does (so resolved configs are lossless).
-                                 std::ostringstream out;
-                                 out << *x;
-                                 const std::string plain = out.str();
-                                 double back = 0.0;
-                                 const auto read = std::from_chars(plain.data(), plain.data() + plain.size(), back);
-                                 if ((read.ec == std::errc() && back == *x) || !std::isfinite(*x)) return plain;
-                                 char buffer[32];
-                                 const auto end = std::to_chars(buffer, buffer + sizeof buffer, *x).ptr;
-                                 return std::string(buffer, end);
-                               },
+  return std::visit(Overloaded{[](double* x) { return NumberText(*x); },
                                [](int* x) { return std::to_string(*x); },
-                               [](bool* x) { return std::string(*x ? "true" : "false"); }},
+                               [](bool* x) { return std::string(*x ? "true" : "false"); },
+                               [](const config::ErasedChoiceField& c) { return c.ValueText(); }},
                     target);
 }
 
 std::string_view SettingField::TypeName() const {
   return std::visit(Overloaded{[](double*) { return std::string_view("number"); },
                                [](int*) { return std::string_view("integer"); },
-                               [](bool*) { return std::string_view("boolean"); }},
+                               [](bool*) { return std::string_view("boolean"); },
+                               [](const config::ErasedChoiceField&) { return std::string_view("choice"); }},
                     target);
 }
 
@@ -63,6 +72,13 @@ void SettingField::Assign(std::string_view text, const std::string& key) const {
                           if (text == "true") *x = true;
                           else if (text == "false") *x = false;
                           else fail("true or false");
+                        },
+                        [&](const config::ErasedChoiceField& c) {
+                          try {
+                            c.Assign(text, key);  // "key: expected one of a | b | c, got "text""
+                          } catch (const config::ConfigError& e) {
+                            throw SettingsError(e.what());
+                          }
                         }},
              target);
 }

@@ -7,23 +7,6 @@
 
 namespace overtake::solvers::bnb {
 
-std::vector<SettingField> BnbSettings::Fields() {
-  return {
-      {"time_limit_ms", "wall-time limit of one solve, ms", &time_limit_ms},
-      {"absolute_gap", "absolute optimality gap tolerance", &absolute_gap},
-      {"relative_gap", "relative optimality gap tolerance", &relative_gap},
-      {"node_limit", "maximum number of search nodes", &node_limit},
-  };
-}
-
-bool BnbSettings::IsValid(std::string* why) const {
-  if (!(time_limit_ms > 0)) return *why = "time_limit_ms: expected a number > 0", false;
-  if (!(absolute_gap >= 0)) return *why = "absolute_gap: expected a number >= 0", false;
-  if (!(relative_gap >= 0)) return *why = "relative_gap: expected a number >= 0", false;
-  if (node_limit < 1) return *why = "node_limit: expected an integer >= 1", false;
-  return true;
-}
-
 Solution BnbBackend::SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
                                     const Deadline& deadline) {
   Solution out;
@@ -45,8 +28,7 @@ Solution BnbBackend::SolveValidated(const formulation::Instance& instance, const
     incumbent_objective = formulation::Objective(instance, *incumbent);
   }
 
-  DisjunctiveSearch search(instance, step_options,
-                           {settings_.absolute_gap, settings_.relative_gap, settings_.node_limit});
+  DisjunctiveSearch search(instance, step_options, settings_.limits);
   const SearchResult r = search.Run(deadline, incumbent, incumbent_objective);
   out.nodes = r.nodes;
   out.message = r.message;

@@ -7,18 +7,17 @@
 #include <vector>
 
 #include "solvers/configured_backend.h"
+#include "solvers/search_limits.h"
 #include "solvers/settings.h"
 
 namespace overtake::solvers::bnb {
 
 struct BnbSettings {
-  double time_limit_ms = 500.0;   // wall-time limit of one solve, ms
-  double absolute_gap = 1e-6;     // optimal when objective - bound <= absolute_gap, or
-  double relative_gap = 1e-6;     //   objective - bound <= relative_gap |objective|
-  int node_limit = 10000000;      // stop after this many nodes (then `feasible` or `time_limit`)
+  SearchLimits limits;  // time limit, gap tolerances, node limit
 
-  std::vector<SettingField> Fields();
-  bool IsValid(std::string* why) const;
+  std::vector<SettingField> Fields() { return limits.Fields(); }
+  bool IsValid(std::string* why) const { return limits.IsValid(why); }
+  double TimeLimitMs() const { return limits.time_limit_ms; }
 };
 
 class BnbBackend final : public ConfiguredBackend<BnbSettings> {

@@ -20,7 +20,7 @@ constexpr double kPropagationSlack = 1e-7;
 }  // namespace
 
 DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options,
-                                     SearchLimits limits)
+                                     const SearchLimits& limits)
     : instance_(instance),
       options_(options),
       limits_(limits),
@@ -161,9 +161,7 @@ double DisjunctiveSearch::Bound(double qp_objective, int lanes_used, int forced_
 }
 
 double DisjunctiveSearch::PruneLevel() const {
-  if (!result_.has_plan) return kInf;
-  const double gap = std::max(limits_.absolute_gap, limits_.relative_gap * std::abs(result_.objective));
-  return result_.objective - gap;
+  return result_.has_plan ? limits_.PruneLevel(result_.objective) : kInf;
 }
 
 bool DisjunctiveSearch::LimitReached() {

@@ -31,14 +31,9 @@
 #include "solvers/condensed/condensed_qp.h"
 #include "solvers/deadline.h"
 #include "solvers/qp/active_set_solver.h"
+#include "solvers/search_limits.h"
 
 namespace overtake::solvers::bnb {
-
-struct SearchLimits {
-  double absolute_gap = 1e-6;         // prune a node when bound >= incumbent - max(absolute_gap,
-  double relative_gap = 1e-6;         //   relative_gap |incumbent|)
-  std::int64_t node_limit = 1000000;  // stop after this many evaluated nodes
-};
 
 struct SearchResult {
   bool complete = false;        // the whole tree was explored (no limit stopped it)
@@ -53,7 +48,8 @@ struct SearchResult {
 
 class DisjunctiveSearch {
  public:
-  DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, SearchLimits limits);
+  // `limits`: gaps and node limit (the deadline given to Run carries the time limit).
+  DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, const SearchLimits& limits);
 
   // Runs the search; `incumbent` (a feasible plan with its objective) seeds the pruning.
   SearchResult Run(const Deadline& deadline, const formulation::Plan* incumbent, double incumbent_objective);

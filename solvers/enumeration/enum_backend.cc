@@ -8,20 +8,16 @@
 namespace overtake::solvers::enumeration {
 
 std::vector<SettingField> EnumSettings::Fields() {
-  return {
+  std::vector<SettingField> fields = {
       {"max_switches", "lane switches allowed per horizon (>= horizon: every sequence, exact)", &max_switches},
-      {"time_limit_ms", "wall-time limit of one solve, ms", &time_limit_ms},
-      {"absolute_gap", "absolute optimality gap tolerance", &absolute_gap},
-      {"relative_gap", "relative optimality gap tolerance", &relative_gap},
   };
+  for (SettingField& f : limits.Fields()) fields.push_back(std::move(f));
+  return fields;
 }
 
 bool EnumSettings::IsValid(std::string* why) const {
   if (max_switches < 0) return *why = "max_switches: expected an integer >= 0", false;
-  if (!(time_limit_ms > 0)) return *why = "time_limit_ms: expected a number > 0", false;
-  if (!(absolute_gap >= 0)) return *why = "absolute_gap: expected a number >= 0", false;
-  if (!(relative_gap >= 0)) return *why = "relative_gap: expected a number >= 0", false;
-  return true;
+  return limits.IsValid(why);
 }
 
 Solution EnumBackend::SolveValidated(const formulation::Instance& instance, const SolveOptions& options,
@@ -46,21 +42,22 @@ Solution EnumBackend::SolveValidated(const formulation::Instance& instance, cons
   SideSearchStats stats;
   bool stopped = false;
   for (const std::vector<int>& lanes : LaneSequences(instance.horizon, instance.ego.lane, settings_.max_switches)) {
-    if (deadline.Expired()) {
+    if (deadline.Expired() || stats.nodes >= settings_.limits.node_limit) {
       stopped = true;
       break;
     }
-    search.Solve(lanes, settings_.absolute_gap, settings_.relative_gap, deadline, &incumbent, &stats);
+    search.Solve(lanes, settings_.limits, deadline, &incumbent, &stats);
   }
   stopped = stopped || stats.stopped;
   out.nodes = stats.nodes;
   const bool proven = all_sequences && !stopped && !stats.uncertain;
+  const std::string limit = stats.nodes >= settings_.limits.node_limit ? "the node limit" : "the time limit";
   if (incumbent.found) {
     out.plan = incumbent.plan;
     out.objective = incumbent.objective;
     out.status = proven ? Status::kOptimal : Status::kFeasible;
     if (proven) out.bound = std::min(incumbent.objective, stats.least_open_bound);
-    if (stopped) out.message = "stopped by the time limit; optimality not proven";
+    if (stopped) out.message = "stopped by " + limit + "; optimality not proven";
     else if (!all_sequences) out.message = "searched only sequences with at most " +
                                            std::to_string(settings_.max_switches) + " lane switches";
   } else if (proven) {
@@ -68,7 +65,7 @@ Solution EnumBackend::SolveValidated(const formulation::Instance& instance, cons
     out.message = "every lane sequence was proven infeasible";
   } else if (stopped) {
     out.status = Status::kTimeLimit;
-    out.message = "stopped by the time limit before any feasible plan was found";
+    out.message = "stopped by " + limit + " before any feasible plan was found";
   } else if (stats.uncertain) {
     out.status = Status::kError;
     out.message = "a QP failed; infeasibility not proven";

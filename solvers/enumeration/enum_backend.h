@@ -7,18 +7,18 @@
 #include <vector>
 
 #include "solvers/configured_backend.h"
+#include "solvers/search_limits.h"
 #include "solvers/settings.h"
 
 namespace overtake::solvers::enumeration {
 
 struct EnumSettings {
-  int max_switches = 2;          // lane switches allowed per horizon (>= H: all 2^H sequences, exact)
-  double time_limit_ms = 500.0;  // wall-time limit of one solve, ms
-  double absolute_gap = 1e-6;    // prune when bound >= incumbent - max(absolute_gap,
-  double relative_gap = 1e-6;    //   relative_gap |incumbent|)
+  int max_switches = 2;  // lane switches allowed per horizon (>= H: all 2^H sequences, exact)
+  SearchLimits limits;   // time limit, gap tolerances, node limit (summed over the sequences)
 
   std::vector<SettingField> Fields();
   bool IsValid(std::string* why) const;
+  double TimeLimitMs() const { return limits.time_limit_ms; }
 };
 
 class EnumBackend final : public ConfiguredBackend<EnumSettings> {

@@ -21,15 +21,15 @@ bool SideSearch::Holds(const Side& side, const Eigen::VectorXd& x) const {
 }
 
 double SideSearch::PruneLevel() const {
-  if (!incumbent_->found) return kInf;
-  return incumbent_->objective - std::max(absolute_gap_, relative_gap_ * std::abs(incumbent_->objective));
+  return incumbent_->found ? limits_->PruneLevel(incumbent_->objective) : kInf;
 }
 
-void SideSearch::Solve(const std::vector<int>& lanes, double absolute_gap, double relative_gap,
-                       const Deadline& deadline, Incumbent* incumbent, SideSearchStats* stats) {
+bool SideSearch::LimitReached() const { return deadline_->Expired() || stats_->nodes >= limits_->node_limit; }
+
+void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
+                       Incumbent* incumbent, SideSearchStats* stats) {
   lanes_ = &lanes;
-  absolute_gap_ = absolute_gap;
-  relative_gap_ = relative_gap;
+  limits_ = &limits;
   deadline_ = &deadline;
   incumbent_ = incumbent;
   stats_ = stats;
@@ -82,7 +82,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     stats_->least_open_bound = std::min(stats_->least_open_bound, bound);
     return;
   }
-  if (deadline_->Expired()) {
+  if (LimitReached()) {
     stats_->stopped = true;
     stats_->least_open_bound = std::min(stats_->least_open_bound, bound);
     return;

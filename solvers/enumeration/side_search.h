@@ -23,6 +23,7 @@
 #include "solvers/condensed/condensed_qp.h"
 #include "solvers/deadline.h"
 #include "solvers/qp/active_set_solver.h"
+#include "solvers/search_limits.h"
 
 namespace overtake::solvers::enumeration {
 
@@ -34,7 +35,7 @@ struct Incumbent {
 
 struct SideSearchStats {
   std::int64_t nodes = 0;
-  bool stopped = false;    // the deadline stopped a sequence's search
+  bool stopped = false;    // the deadline or the node limit stopped a sequence's search
   bool uncertain = false;  // some node QP neither solved nor proved infeasible
   double least_open_bound = std::numeric_limits<double>::infinity();  // bounds of cut-off nodes
 };
@@ -44,7 +45,8 @@ class SideSearch {
   SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable);
 
   // Improves `incumbent` with the best plan of lane sequence `lanes` (H values).
-  void Solve(const std::vector<int>& lanes, double absolute_gap, double relative_gap, const Deadline& deadline,
+  // `limits`: gaps and node limit (stats->nodes counts towards it); the deadline carries the time limit.
+  void Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
              Incumbent* incumbent, SideSearchStats* stats);
 
  private:
@@ -62,6 +64,7 @@ class SideSearch {
   bool Holds(const Side& side, const Eigen::VectorXd& x) const;
   void SetRow(int r, const Side& side) { model_.SetPositionRow(model_.FirstExtraRow() + r, side.j, side.coeff, side.low, side.high); }
   double PruneLevel() const;
+  bool LimitReached() const;
 
   const formulation::Instance& instance_;
   const formulation::ReachableSet& reachable_;
@@ -71,7 +74,7 @@ class SideSearch {
   std::vector<Pair> open_;  // pairs still to branch on
   const std::vector<int>* lanes_ = nullptr;
   double lane_cost_ = 0.0;
-  double absolute_gap_ = 0.0, relative_gap_ = 0.0;
+  const SearchLimits* limits_ = nullptr;
   const Deadline* deadline_ = nullptr;
   Incumbent* incumbent_ = nullptr;
   SideSearchStats* stats_ = nullptr;

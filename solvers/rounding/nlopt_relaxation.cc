@@ -9,6 +9,8 @@
 #include <new>
 #include <stdexcept>
 
+#include "solvers/settings.h"
+
 namespace overtake::rounding {
 namespace {
 
@@ -94,17 +96,16 @@ const char* ResultName(nlopt::result r) {
 }  // namespace
 
 bool NloptRelaxationSettings::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) { return *why = text, false; };
-  auto shown = [](double v) { return std::to_string(v); };
-  if (!(ftol_rel >= 0.0 && std::isfinite(ftol_rel))) return fail("ftol_rel: expected a number >= 0, got " + shown(ftol_rel));
-  if (!(xtol_rel >= 0.0 && std::isfinite(xtol_rel))) return fail("xtol_rel: expected a number >= 0, got " + shown(xtol_rel));
+  using solvers::RejectSetting;
+  if (!(ftol_rel >= 0.0 && std::isfinite(ftol_rel))) return RejectSetting(why, "ftol_rel", "a number >= 0", ftol_rel);
+  if (!(xtol_rel >= 0.0 && std::isfinite(xtol_rel))) return RejectSetting(why, "xtol_rel", "a number >= 0", xtol_rel);
   if (!(constraint_tolerance >= 0.0 && std::isfinite(constraint_tolerance)))
-    return fail("constraint_tolerance: expected a number >= 0, got " + shown(constraint_tolerance));
-  if (max_evaluations < 1) return fail("max_evaluations: expected an integer >= 1, got " + std::to_string(max_evaluations));
-  if (!(max_time_s > 0.0)) return fail("max_time_s: expected a number > 0, got " + shown(max_time_s));
-  if (print_level < 0 || print_level > 2) return fail("print_level: expected 0, 1 or 2, got " + std::to_string(print_level));
+    return RejectSetting(why, "constraint_tolerance", "a number >= 0", constraint_tolerance);
+  if (max_evaluations < 1) return RejectSetting(why, "max_evaluations", "an integer >= 1", max_evaluations);
+  if (!(max_time_s > 0.0)) return RejectSetting(why, "max_time_s", "a number > 0", max_time_s);
+  if (print_level < 0 || print_level > 2) return RejectSetting(why, "print_level", "0, 1 or 2", print_level);
   if (!(feasibility_tolerance > 0.0 && std::isfinite(feasibility_tolerance)))
-    return fail("feasibility_tolerance: expected a number > 0, got " + shown(feasibility_tolerance));
+    return RejectSetting(why, "feasibility_tolerance", "a number > 0", feasibility_tolerance);
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "solvers/rounding/nlopt_round_backend.h"
 
 #include "solvers/rounding/backend_common.h"
+#include "solvers/rounding/relaxation_rounding.h"
 
 namespace overtake::rounding {
 namespace {
@@ -18,7 +19,7 @@ NloptRelaxationSettings ToRelaxation(const NloptRoundSettings& s) {
 }  // namespace
 
 std::vector<solvers::SettingField> NloptRoundSettings::Fields() {
-  std::vector<solvers::SettingField> fields = internal::CommonFields(*this);
+  std::vector<solvers::SettingField> fields = internal::CommonFields(&time_limit_ms, &pipeline);
   fields.insert(fields.end(), {
       {"ftol_rel", "SLSQP stops when |df| <= ftol_rel |f| (NLopt ftol_rel)", &ftol_rel},
       {"xtol_rel", "SLSQP stops when |dx_i| <= xtol_rel |x_i| (NLopt xtol_rel)", &xtol_rel},
@@ -31,7 +32,7 @@ std::vector<solvers::SettingField> NloptRoundSettings::Fields() {
 }
 
 bool NloptRoundSettings::IsValid(std::string* why) const {
-  if (!internal::CommonValid(time_limit_ms, threshold, threshold_sweep, why)) return false;
+  if (!internal::CommonValid(time_limit_ms, pipeline, why)) return false;
   NloptRelaxationSettings r = ToRelaxation(*this);
   return r.IsValid(why);
 }
@@ -39,8 +40,7 @@ bool NloptRoundSettings::IsValid(std::string* why) const {
 solvers::Solution NloptRoundBackend::SolveValidated(const formulation::Instance& instance,
                                                     const solvers::SolveOptions& options,
                                                     const solvers::Deadline& deadline) {
-  const PipelineSettings pipeline = internal::ToPipeline(settings_);
-  return RunRoundingPipeline(instance, MakeNloptEngine(ToRelaxation(settings_)), pipeline,
+  return RunRoundingPipeline(instance, MakeNloptEngine(ToRelaxation(settings_)), settings_.pipeline,
                              internal::MakeBudget(settings_.time_limit_ms, options, deadline));
 }
 

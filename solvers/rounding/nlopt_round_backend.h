@@ -8,25 +8,23 @@
 
 #include "solvers/configured_backend.h"
 #include "solvers/rounding/nlopt_relaxation.h"
-#include "solvers/rounding/relaxation_rounding.h"
+#include "solvers/rounding/pipeline_settings.h"
 #include "solvers/settings.h"
 
 namespace overtake::rounding {
 
 struct NloptRoundSettings {
-  double time_limit_ms = 500.0;         // wall-time limit of one solve, ms (relaxation + polish + repairs)
-  double threshold = 0.5;               // D(j) = 1 iff the relaxed D(j) >= threshold, in (0, 1]
-  bool repair = true;                   // run repairs R1 (threshold sweep), R2 (keep lane), R3 (own lane from step t) when the rounding fails
-  int threshold_sweep = 2;                // 0 off, 1 sweep thresholds only as repair R1, 2 always (best of rounding and sweep)
-  bool consistent_sides = true;       // one disjunction side per run of steps in a vehicle's lane (else per step)
-  double ftol_rel = 1e-10;              // SLSQP stops when |Δf| <= ftol_rel |f| (NLopt ftol_rel)
-  double xtol_rel = 1e-8;               // SLSQP stops when |Δx_i| <= xtol_rel |x_i| (NLopt xtol_rel)
-  double constraint_tolerance = 1e-8;   // tolerance of each inequality row, in row units (m, m/s)
-  int max_evaluations = 1000;           // cap on objective evaluations of SLSQP (NLopt maxeval), >= 1
-  int print_level = 0;                  // 0 silent, 1 one line per relaxation on stderr, 2 also every evaluation
+  double time_limit_ms = 500.0;        // wall-time limit of one solve, ms (relaxation + polish + repairs)
+  PipelineSettings pipeline;           // rounding, threshold sweep, polish and repairs (keys threshold, ...)
+  double ftol_rel = 1e-10;             // SLSQP stops when |Δf| <= ftol_rel |f| (NLopt ftol_rel)
+  double xtol_rel = 1e-8;              // SLSQP stops when |Δx_i| <= xtol_rel |x_i| (NLopt xtol_rel)
+  double constraint_tolerance = 1e-8;  // tolerance of each inequality row, in row units (m, m/s)
+  int max_evaluations = 1000;          // cap on objective evaluations of SLSQP (NLopt maxeval), >= 1
+  int print_level = 0;                 // 0 silent, 1 one line per relaxation on stderr, 2 also every evaluation
 
   std::vector<solvers::SettingField> Fields();
   bool IsValid(std::string* why) const;
+  double TimeLimitMs() const { return time_limit_ms; }
 };
 
 class NloptRoundBackend final : public solvers::ConfiguredBackend<NloptRoundSettings> {

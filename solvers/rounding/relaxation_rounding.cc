@@ -313,7 +313,7 @@ solvers::Solution RunRoundingPipeline(const Instance& instance, const Relaxation
       what << "threshold sweep (theta = " << theta << ")";
       attempt(lane, sides_for(lane, settings.consistent_sides), what.str());
       // Always-on sweep: both side rules (each wins on some instances; a polish costs ~0.1 ms).
-      if (settings.threshold_sweep == 2)
+      if (settings.threshold_sweep == ThresholdSweep::kAlways)
         attempt(lane, sides_for(lane, !settings.consistent_sides), what.str() + " other side rule");
     }
   };
@@ -322,14 +322,14 @@ solvers::Solution RunRoundingPipeline(const Instance& instance, const Relaxation
   if (!timed_out) {
     // 3. Polish of the rounded point (only when there is a relaxed point to round).
     if (usable) attempt(rounded, sides_for(rounded, settings.consistent_sides), "rounded relaxation");
-    if (usable && settings.threshold_sweep == 2) {
+    if (usable && settings.threshold_sweep == ThresholdSweep::kAlways) {
       attempt(rounded, sides_for(rounded, !settings.consistent_sides), "rounded relaxation, other side rule");
       sweep();
     }
     if (have_plan()) return solution;
     // 4. Repairs, the first that yields a plan wins.
     if (settings.repair || !usable) {
-      if (usable && settings.threshold_sweep == 1) sweep();
+      if (usable && settings.threshold_sweep == ThresholdSweep::kRepair) sweep();
       if (have_plan()) return solution;
       const std::vector<int> keep(horizon, instance.ego.lane);
       if (!budget.Expired() &&

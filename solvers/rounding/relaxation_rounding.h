@@ -29,28 +29,11 @@
 #include "formulation/reachable_set.h"
 #include "formulation/sparse_qp.h"
 #include "solvers/qp/active_set_solver.h"
-#include "solvers/qp/qp_settings.h"
+#include "solvers/rounding/pipeline_settings.h"
 #include "solvers/rounding/relaxation.h"
 #include "solvers/solution.h"
 
 namespace overtake::rounding {
-
-struct PipelineSettings {
-  double threshold = 0.5;  // D(j) rounds to 1 iff the relaxed D(j) >= threshold, in (0, 1]
-  bool repair = true;      // run the repair steps when the rounded polish is infeasible
-  // Threshold sweep over the roundings D_θ(j) = [D_relaxed(j) >= θ] for every distinct relaxed
-  // value θ > sweep_floor, the best feasible polish kept: 0 off, 1 only as the first repair
-  // step (when the rounding at `threshold` fails), 2 always (best of it and the rounding).
-  int threshold_sweep = 2;
-  double sweep_floor = 1e-3;  // relaxed D values at or below this count as 0 in the sweep
-  // Side rule: false = sign of the relaxed gap at every step (the rule);
-  // true = one side per maximal run of steps in p's lane (the run's first step decides,
-  // the step-0 side when the run starts in the ego's initial lane).
-  bool consistent_sides = true; 
-  // Side rule alternative for measurement: round the relaxed side binary z >= 0.5 instead.
-  bool sides_from_binaries = false;
-  qp::QpSettings polish;   // the active-set QP of the polish
-};
 
 // sides[p][j-1] = +1 when the ego is to be ahead of vehicle p at step j, -1 behind,
 // 0 when p's lane is not the ego's lane at j (the disjunction is inactive there).

@@ -82,13 +82,45 @@ TEST(RoundingBackends, RejectBadSettingsNamingTheKey) {
     expect_error(b, "threshold", "0");
     expect_error(b, "threshold", "1.5");
     expect_error(b, "time_limit_ms", "-1");
-    expect_error(b, "threshold_sweep", "3");
+    expect_error(b, "threshold_sweep", "2");  // the old integer code: now a named option
+    expect_error(b, "threshold_sweep", "sometimes");
     expect_error(b, "no_such_key", "1");
   }
   expect_error("ipopt-round", "print_level", "13");
   expect_error("ipopt-round", "tolerance", "0");
   expect_error("nlopt-round", "max_evaluations", "0");
   expect_error("nlopt-round", "print_level", "3");
+}
+
+TEST(RoundingBackends, ThresholdSweepIsAChoiceWithNamedOptions) {
+  for (const std::string& b : kBackends) {
+    for (const char* name : {"off", "repair", "always"}) EXPECT_NO_THROW(solvers::Create(b, {{"threshold_sweep", name}}));
+    try {
+      solvers::Create(b, {{"threshold_sweep", "1"}});
+      ADD_FAILURE() << b << ": threshold_sweep = 1 accepted";
+    } catch (const solvers::SettingsError& e) {
+      // The error names the key and lists every option.
+      EXPECT_NE(std::string(e.what()).find("solver." + b + ".threshold_sweep"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("off | repair | always"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("\"1\""), std::string::npos) << e.what();
+    }
+  }
+  // `overtake backends` lists the choice with its default and options.
+  for (const solvers::BackendInfo& info : solvers::ListBackends()) {
+    if (info.name != "ipopt-round" && info.name != "nlopt-round") continue;
+    bool found = false;
+    for (const solvers::SettingDescription& s : info.settings) {
+      if (s.name != "threshold_sweep") continue;
+      found = true;
+      EXPECT_EQ(s.type, "choice");
+      EXPECT_EQ(s.default_value, "always");
+      ASSERT_EQ(s.options.size(), 3u);
+      EXPECT_EQ(s.options[0].name, "off");
+      EXPECT_EQ(s.options[1].name, "repair");
+      EXPECT_FALSE(s.options[2].help.empty());
+    }
+    EXPECT_TRUE(found) << info.name;
+  }
 }
 
 TEST(RoundingBackends, EmptyRoadIsSolvedWithATightBound) {
@@ -243,7 +275,7 @@ TEST(RoundingPipeline, WithoutRepairABlockedRoundingIsNoSolution) {
 TEST(RoundingPipeline, ThresholdDecidesTheLanes) {
   const Instance instance = ts::SlowLeader();
   PipelineSettings settings;
-  settings.threshold_sweep = 0;
+  settings.threshold_sweep = ThresholdSweep::kOff;
   settings.threshold = 0.5;
   const solvers::Solution low = RunFake(instance, PointWithLanes(instance, 0.3), settings);
   ASSERT_EQ(low.status, Status::kFeasible) << low.message;
