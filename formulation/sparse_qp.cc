@@ -4,6 +4,15 @@
 
 namespace overtake::formulation {
 
+int SparseQp::AddRow(const std::vector<std::pair<int, double>>& terms, double lower, double upper) {
+  const int row = num_rows++;
+  for (const auto& [col, value] : terms)
+    if (value != 0.0) rows.push_back({row, col, value});
+  row_lower.push_back(lower);
+  row_upper.push_back(upper);
+  return row;
+}
+
 double SparseQp::Objective(const std::vector<double>& x) const {
   double value = constant;
   for (int i = 0; i < num_variables; ++i) value += linear[i] * x[i];

@@ -3,6 +3,7 @@
 // (±infinity allowed in every bound). The big-M encoding is one of these plus integrality.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 namespace overtake::formulation {
@@ -22,6 +23,10 @@ struct SparseQp {
   std::vector<SparseEntry> rows;     // A, duplicates add up
   std::vector<double> row_lower, row_upper;
   std::vector<double> lower, upper;  // variable bounds
+
+  // Appends the row lower <= Σ coeff·x(col) <= upper over `terms` (col, coeff), zero
+  // coefficients left out; returns its index.
+  int AddRow(const std::vector<std::pair<int, double>>& terms, double lower, double upper);
 
   double Objective(const std::vector<double>& x) const;
   // Largest violation of a variable bound or row at x (0 when x satisfies all).

@@ -1,11 +1,8 @@
-// The continuous part of the MI-MPC in the speeds u(1..H) alone ("condensed": the
-// positions are eliminated through the trapezoid rule):
+// The condensed model of formulation/condensed_model.h (the MI-MPC's continuous part in the
+// speeds u(1..H) alone) as a dense, mutable QP for the exact backends' node relaxations:
 //
-//   minimize 1/2 u'Pu + q'u + constant,   P = 2γ3 L'L,  q = -γ1·1 - 2γ3 v0 e1,  constant = γ3 v0²
-//   (L u)_j = u(j) - u(j-1) with u(0) = v0 folded into the rate row bounds,
-//   (C1)  0 <= u(j) <= v̄                             variable bounds
-//   (C2)  A_min Ts <= (L u)_j + [j=1] (-v0) <= A_max Ts  one row per step
-//   s(j) = s_const + α_j·u,  s_const = s0 + Ts v0 / 2,  α_ji = Ts (i < j), Ts/2 (i = j), 0 (i > j).
+//   minimize 1/2 u'Pu + q'u + constant   s.t. (C1) bounds, (C2) rows 0..H-1, and
+//   `extra_rows` rows after them, each switched off (±infinity) until SetPositionRow sets it.
 //
 // For fixed lanes and disjunction sides, every (C3)/(C4) constraint is one more row
 // α_j·u ± f e_j·u ⋛ bound, so the whole per-sequence problem is this QP plus rows.
@@ -14,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "formulation/condensed_model.h"
 #include "formulation/instance.h"
 #include "solvers/qp/qp_problem.h"
 
@@ -24,15 +22,15 @@ class CondensedQp {
   // `extra_rows` rows after the H rate rows are reserved, all inactive (±infinity).
   CondensedQp(const formulation::Instance& instance, int extra_rows);
 
-  int horizon() const { return horizon_; }
-  int FirstExtraRow() const { return horizon_; }
+  int horizon() const { return model_.horizon; }
+  int FirstExtraRow() const { return model_.horizon; }
   const qp::QpProblem& problem() const { return problem_; }
   qp::QpProblem& mutable_problem() { return problem_; }
-  double constant() const { return constant_; }
+  double constant() const { return model_.qp.constant; }
 
   // s_const + α_j·u for 1 <= j <= H.
-  double Position(int j, const Eigen::VectorXd& u) const;
-  double PositionConstant() const { return s_const_; }
+  double Position(int j, const Eigen::VectorXd& u) const { return model_.Position(j, u); }
+  double PositionConstant() const { return model_.position_constant; }
 
   // Sets row r to  lower <= α_j·u + ego_speed_coeff u(j) <= upper  (position bounds at step j
   // shifted by a multiple of u(j), the form of every (C3)/(C4) side); infinite bounds switch it off.
@@ -40,15 +38,12 @@ class CondensedQp {
   void ClearRow(int r);
   // New bounds for a position row set by SetPositionRow (coefficients unchanged).
   void SetPositionRowBounds(int r, double lower, double upper) {
-    problem_.row_lower(r) = lower - s_const_;
-    problem_.row_upper(r) = upper - s_const_;
+    problem_.row_lower(r) = lower - model_.position_constant;
+    problem_.row_upper(r) = upper - model_.position_constant;
   }
 
  private:
-  int horizon_;
-  double dt_;
-  double s_const_;
-  double constant_;
+  formulation::CondensedModel model_;
   qp::QpProblem problem_;
 };
 

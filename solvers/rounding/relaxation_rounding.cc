@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "formulation/condensed_model.h"
 #include "formulation/feasibility.h"
 #include "solvers/qp/active_set_solver.h"
 #include "solvers/qp/qp_problem.h"
@@ -90,42 +91,12 @@ Sides RoundSides(const Instance& instance, const formulation::ReachableSet& reac
 
 SparseQp BuildPolishQp(const Instance& instance, const std::vector<int>& lane, const Sides& sides) {
   const int horizon = instance.horizon;
-  const double ts = instance.dt;
-  const double v0 = instance.ego.v;
-  const auto& w = instance.weights;
-  SparseQp qp;
-  qp.num_variables = horizon;
-  qp.linear.assign(horizon, -w.speed);
-  qp.lower.assign(horizon, 0.0);
-  qp.upper.assign(horizon, instance.limits.v_max);  // (C1)
-  for (int j = 1; j <= horizon; ++j) {
-    // γ3 (u_j - u_{j-1})²: 2γ3 on the diagonal of both, -2γ3 off it; u(0) = v0 is data.
-    qp.hessian.push_back({j - 1, j - 1, 2.0 * w.smooth});
-    if (j == 1) {
-      qp.linear[0] -= 2.0 * w.smooth * v0;
-      qp.constant += w.smooth * v0 * v0;
-    } else {
-      qp.hessian.push_back({j - 2, j - 2, 2.0 * w.smooth});
-      qp.hessian.push_back({j - 2, j - 1, -2.0 * w.smooth});
-    }
-    qp.constant += w.lane * lane[j - 1];
-  }
-  auto add_row = [&qp](const std::vector<std::pair<int, double>>& coeffs, double lower, double upper) {
-    const int row = qp.num_rows++;
-    for (auto [col, a] : coeffs)
-      if (a != 0.0) qp.rows.push_back({row, col, a});
-    qp.row_lower.push_back(lower);
-    qp.row_upper.push_back(upper);
-  };
-  // (C2): A_min Ts <= u(j) - u(j-1) <= A_max Ts.
-  for (int j = 1; j <= horizon; ++j) {
-    const double shift = j == 1 ? v0 : 0.0;
-    std::vector<std::pair<int, double>> coeffs{{j - 1, 1.0}};
-    if (j > 1) coeffs.push_back({j - 2, -1.0});
-    add_row(coeffs, instance.limits.a_min * ts + shift, instance.limits.a_max * ts + shift);
-  }
-  // s(j) = s_const + Σ_{i<j} Ts u(i) + Ts u(j)/2.
-  const double s_const = instance.ego.s + ts * v0 / 2.0;
+  // The condensed model: objective in u, (C1) bounds, (C2) rows; plus γ2 Σ D(j) as constant.
+  const formulation::CondensedModel model = formulation::BuildCondensedModel(instance);
+  SparseQp qp = model.qp;
+  for (int j = 1; j <= horizon; ++j) qp.constant += instance.weights.lane * lane[j - 1];
+  // One row per active (p, j), with s(j) = s_const + α_j·u.
+  const double s_const = model.position_constant;
   for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
     const auto& veh = instance.vehicles[p];
     const double f = veh.lane == kOncomingLane ? instance.EgoSpeedFactor() : 0.0;
@@ -134,11 +105,11 @@ SparseQp BuildPolishQp(const Instance& instance, const std::vector<int>& lane, c
       if (lane[j - 1] != veh.lane || side == 0) continue;
       const double c0 = instance.Clearance(p, j);
       const double gap = veh.s[j] - s_const;
-      std::vector<std::pair<int, double>> coeffs;
-      for (int i = 1; i < j; ++i) coeffs.push_back({i - 1, side * ts});
-      // ahead:  Σ a u - f u(j) >= c0 + gap;   behind: -Σ a u - f u(j) >= c0 - gap.
-      coeffs.push_back({j - 1, side * ts / 2.0 - f});
-      add_row(coeffs, side > 0 ? c0 + gap : c0 - gap, kInf);
+      // ahead:  α_j·u - f u(j) >= c0 + gap;   behind: -α_j·u - f u(j) >= c0 - gap.
+      std::vector<std::pair<int, double>> terms;
+      model.AppendPositionTerms(j, side, &terms);
+      terms.back().second -= f;
+      qp.AddRow(terms, side > 0 ? c0 + gap : c0 - gap, kInf);
     }
   }
   return qp;
