@@ -30,7 +30,7 @@ struct RelaxationResult {
   std::vector<double> x;            // last iterate (empty when the engine produced none)
   double objective = 0.0;           // SparseQp::Objective(x), constant included, when x is set
   // Multipliers with P x + q + A'y + w = 0 (Ipopt's signs), when the engine provides them;
-  // they turn the objective into a rigorous weak-duality bound (DualBound in relaxation_rounding.h).
+  // they turn the objective into a rigorous weak-duality bound (qp::DualBound, solvers/qp/dual_bound.h).
   std::vector<double> row_duals, bound_duals;
   int iterations = 0;               // engine iterations (Ipopt) or function evaluations (NLopt)
 };

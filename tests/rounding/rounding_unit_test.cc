@@ -12,9 +12,11 @@
 #include "formulation/feasibility.h"
 #include "formulation/reachable_set.h"
 #include "solvers/nlp/ipopt_qp.h"
+#include "solvers/qp/dual_bound.h"
 #include "solvers/registry.h"
 #include "solvers/rounding/ipopt_relaxation.h"
 #include "solvers/rounding/nlopt_relaxation.h"
+#include "solvers/rounding/pipeline_steps.h"
 #include "solvers/rounding/relaxation_rounding.h"
 #include "tests/support/random_instance.h"
 #include "tests/support/scenes.h"
@@ -331,7 +333,7 @@ TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
   r.x = ipopt.x;
   r.row_duals = ipopt.row_duals;
   r.bound_duals = ipopt.bound_duals;
-  const std::optional<double> tight = DualBound(enc.qp, r);
+  const std::optional<double> tight = qp::DualBound(enc.qp, r.row_duals, r.bound_duals);
   ASSERT_TRUE(tight.has_value());
   EXPECT_LE(*tight, ipopt.objective + 1e-9);
   EXPECT_GE(*tight, ipopt.objective - 1e-5 * (1 + std::abs(ipopt.objective)));
@@ -340,13 +342,13 @@ TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
   RelaxationResult zero = r;
   std::fill(zero.row_duals.begin(), zero.row_duals.end(), 0.0);
   std::fill(zero.bound_duals.begin(), zero.bound_duals.end(), 0.0);
-  const std::optional<double> weak = DualBound(enc.qp, zero);
+  const std::optional<double> weak = qp::DualBound(enc.qp, zero.row_duals, zero.bound_duals);
   ASSERT_TRUE(weak.has_value());
   EXPECT_LE(*weak, *tight + 1e-9);
 
   RelaxationResult none = r;
   none.row_duals.clear();
-  EXPECT_FALSE(DualBound(enc.qp, none).has_value());
+  EXPECT_FALSE(qp::DualBound(enc.qp, none.row_duals, none.bound_duals).has_value());
 }
 
 TEST(PolishQp, HasOneRowPerActiveDisjunctionPlusC2) {
