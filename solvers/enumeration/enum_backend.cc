@@ -50,6 +50,11 @@ Solution EnumBackend::SolveValidated(const formulation::Instance& instance, cons
   }
   stopped = stopped || stats.stopped;
   out.nodes = stats.nodes;
+  out.stats.nodes_explored = stats.nodes;
+  out.stats.qps_solved = stats.qps_solved;
+  out.stats.nodes_inherited = stats.nodes_inherited;
+  if (stats.qps_solved > 0) out.stats.root_bound = stats.least_root_bound;
+  out.stats.first_incumbent_ms = incumbent.found && !stats.first_incumbent_ms ? 0.0 : stats.first_incumbent_ms;
   const bool proven = all_sequences && !stopped && !stats.uncertain;
   const std::string limit = stats.nodes >= settings_.limits.node_limit ? "the node limit" : "the time limit";
   if (incumbent.found) {

@@ -61,12 +61,14 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
   }
   ++stats_->nodes;
   const qp::QpResult& root = solver_.Solve(model_.problem());
+  ++stats_->qps_solved;
   if (root.status == qp::QpStatus::kInfeasible) return;
   if (root.status != qp::QpStatus::kOptimal) {
     stats_->uncertain = true;
     return;
   }
   const double objective = root.objective;
+  stats_->least_root_bound = std::min(stats_->least_root_bound, objective + model_.constant() + lane_cost_);
   if (objective + model_.constant() + lane_cost_ >= PruneLevel()) {
     stats_->least_open_bound = std::min(stats_->least_open_bound, objective + model_.constant() + lane_cost_);
     return;
@@ -88,6 +90,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     return;
   }
   if (k == open_.size()) {
+    if (!incumbent_->found) stats_->first_incumbent_ms = deadline_->ElapsedMs();
     incumbent_->found = true;
     incumbent_->objective = bound;
     incumbent_->plan.u.assign(x.data(), x.data() + instance_.horizon);
@@ -105,9 +108,11 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     SetRow(row, side);
     ++stats_->nodes;
     if (Holds(side, x)) {
+      ++stats_->nodes_inherited;
       Branch(k + 1, x, working_set, objective);
     } else {
       const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
+      ++stats_->qps_solved;
       if (r.status == qp::QpStatus::kOptimal) {
         const Eigen::VectorXd child_x = r.x;
         const qp::WorkingSet child_ws = r.working_set;

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +36,10 @@ struct Incumbent {
 
 struct SideSearchStats {
   std::int64_t nodes = 0;
+  std::int64_t qps_solved = 0;       // root and child QPs
+  std::int64_t nodes_inherited = 0;  // sides that held at the parent's optimum (no QP)
+  double least_root_bound = std::numeric_limits<double>::infinity();  // over the sequences' root QPs
+  std::optional<double> first_incumbent_ms;  // deadline time when `incumbent` was first found here
   bool stopped = false;    // the deadline or the node limit stopped a sequence's search
   bool uncertain = false;  // some node QP neither solved nor proved infeasible
   double least_open_bound = std::numeric_limits<double>::infinity();  // bounds of cut-off nodes

@@ -1,5 +1,8 @@
 #include "solvers/rounding/relaxation_rounding.h"
 
+#include <cmath>
+#include <string>
+
 #include "solvers/rounding/pipeline_steps.h"
 
 namespace overtake::rounding {
@@ -18,6 +21,37 @@ solvers::Status NoPlanStatus(RelaxationStatus relaxation, bool time_expired) {
   return solvers::Status::kNoSolution;
 }
 
+std::string StepName(CandidateStep step) {
+  switch (step) {
+    case CandidateStep::kRounding: return "rounding";
+    case CandidateStep::kSweep: return "sweep";
+    case CandidateStep::kR1: return "R1";
+    case CandidateStep::kR2: return "R2";
+    case CandidateStep::kR3: return "R3";
+  }
+  return "?";
+}
+
+// The search statistics and the rounding trail of a finished pool.
+solvers::SearchStats Stats(const CandidatePool& pool, const RelaxedPoint& relaxed) {
+  solvers::SearchStats stats;
+  stats.nodes_explored = 1 + pool.polishes();
+  stats.qps_solved = 1 + pool.polishes();
+  stats.root_bound = relaxed.bound;
+  solvers::RoundingTrail trail;
+  for (CandidateStep step : pool.repairs_tried()) trail.repairs_tried.push_back(StepName(step));
+  if (pool.has_plan()) {
+    stats.first_incumbent_ms = pool.first_plan_ms();
+    const CandidateOrigin& origin = pool.plan_origin();
+    trail.plan_step = StepName(origin.step);
+    if (std::isfinite(origin.threshold)) trail.threshold = origin.threshold;
+    trail.consistent_sides = origin.consistent_sides;
+    trail.return_step = origin.return_step;
+  }
+  stats.rounding = std::move(trail);
+  return stats;
+}
+
 }  // namespace
 
 solvers::Solution RunRoundingPipeline(const formulation::Instance& instance, const RelaxationEngine& engine,
@@ -29,6 +63,7 @@ solvers::Solution RunRoundingPipeline(const formulation::Instance& instance, con
     // (C1)-(C2) alone have no solution; a heuristic still only says `no_solution`.
     solution.status = solvers::Status::kNoSolution;
     solution.message = "no speed profile satisfies (C1)-(C2): v0 + A_min Ts > v_max";
+    solution.stats.rounding = solvers::RoundingTrail{};
     return solution;
   }
   const formulation::BigMEncoding encoding = formulation::EncodeBigM(instance, reachable);
@@ -47,6 +82,7 @@ solvers::Solution RunRoundingPipeline(const formulation::Instance& instance, con
   }
 
   solution.nodes = 1 + pool.polishes();  // the relaxation and every polish QP
+  solution.stats = Stats(pool, relaxed);
   if (pool.has_plan()) {
     solution.status = solvers::Status::kFeasible;
     solution.plan = pool.plan();

@@ -5,6 +5,8 @@
 // OVERTAKE_CONTRACT_INSTANCES = 300 (label crosscheck).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "formulation/feasibility.h"
 #include "tests/backends/backend_test_support.h"
 #include "tests/support/random_instance.h"
@@ -43,12 +45,16 @@ void ExpectConsistentWithReference(const formulation::Instance& instance, const 
   ASSERT_NE(got.status, Status::kError) << got.message;
   if (reference.status == Status::kInfeasible) {
     EXPECT_FALSE(solvers::HasPlan(got.status)) << got.BriefReport();
-    if (exact_backend) EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+    if (exact_backend) {
+      EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+    }
     return;
   }
   ASSERT_EQ(reference.status, Status::kOptimal) << reference.BriefReport();
   const double tol = testing::AgreementTolerance(reference.objective);
-  if (got.bound) EXPECT_LE(*got.bound, reference.objective + tol) << got.BriefReport();
+  if (got.bound) {
+    EXPECT_LE(*got.bound, reference.objective + tol) << got.BriefReport();
+  }
   if (!solvers::HasPlan(got.status)) {
     EXPECT_FALSE(exact_backend) << "an exact backend found no plan: " << got.BriefReport();
     EXPECT_NE(got.status, Status::kInfeasible) << "claimed infeasible on a feasible instance";
@@ -57,8 +63,12 @@ void ExpectConsistentWithReference(const formulation::Instance& instance, const 
   const auto check = formulation::CheckFeasibility(instance, got.plan);
   EXPECT_TRUE(check.feasible) << check.BriefReport();
   EXPECT_GE(got.objective, reference.objective - tol) << got.BriefReport();
-  if (got.status == Status::kOptimal) EXPECT_NEAR(got.objective, reference.objective, tol) << got.BriefReport();
-  if (exact_backend) EXPECT_EQ(got.status, Status::kOptimal) << got.BriefReport();
+  if (got.status == Status::kOptimal) {
+    EXPECT_NEAR(got.objective, reference.objective, tol) << got.BriefReport();
+  }
+  if (exact_backend) {
+    EXPECT_EQ(got.status, Status::kOptimal) << got.BriefReport();
+  }
 }
 
 TEST_P(BackendContract, AgreesWithTheReferenceOnRandomShortHorizons) {
@@ -84,7 +94,9 @@ TEST_P(BackendContract, NeverFindsAPlanOnInfeasibleInstances) {
     const auto got = backend->Solve(instance);
     EXPECT_FALSE(solvers::HasPlan(got.status)) << got.BriefReport();
     EXPECT_NE(got.status, Status::kError) << got.message;
-    if (backend->IsExact(instance)) EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+    if (backend->IsExact(instance)) {
+      EXPECT_EQ(got.status, Status::kInfeasible) << got.BriefReport();
+    }
   }
   const auto squeezed = test_support::SqueezedMidOvertake(20);
   EXPECT_FALSE(solvers::HasPlan(backend->Solve(squeezed).status));
@@ -106,6 +118,40 @@ TEST_P(BackendContract, IsDeterministic) {
   ASSERT_EQ(a.status, b.status);
   EXPECT_EQ(a.plan.u, b.plan.u);  // bit for bit
   EXPECT_EQ(a.plan.lane, b.plan.lane);
+}
+
+TEST_P(BackendContract, ReportsConsistentSearchStats) {
+  auto backend = Make();
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    const auto instance = test_support::RandomInstance(300 + seed, {.horizon = 8});
+    const auto got = backend->Solve(instance);
+    SCOPED_TRACE(got.BriefReport());
+    const solvers::SearchStats& stats = got.stats;
+    EXPECT_EQ(stats.nodes_explored, got.nodes);
+    EXPECT_GE(stats.qps_solved, 0);
+    EXPECT_LE(stats.nodes_inherited, stats.nodes_explored);
+    if (solvers::HasPlan(got.status)) {
+      ASSERT_TRUE(stats.first_incumbent_ms.has_value());
+      EXPECT_GE(*stats.first_incumbent_ms, 0.0);
+      EXPECT_LE(*stats.first_incumbent_ms, got.solve_time_ms);
+      EXPECT_GE(stats.qps_solved, 1);
+      // The root bound bounds every plan below the root (enum: of the searched sequences).
+      if (stats.root_bound) {
+        EXPECT_LE(*stats.root_bound, got.objective + testing::AgreementTolerance(got.objective));
+      }
+    } else {
+      EXPECT_FALSE(stats.first_incumbent_ms.has_value());
+    }
+    EXPECT_EQ(stats.rounding.has_value(), !backend->IsExact(instance) && GetParam() != "enum");
+    if (stats.rounding) {
+      EXPECT_EQ(stats.rounding->plan_step.empty(), !solvers::HasPlan(got.status));
+    }
+    const nlohmann::json line = solvers::SolutionToJson(got, "x");
+    ASSERT_TRUE(line.contains("stats"));
+    EXPECT_EQ(line["stats"]["nodes_explored"], got.nodes);
+    EXPECT_EQ(line["stats"]["qps_solved"], stats.qps_solved);
+    EXPECT_EQ(line["stats"].contains("rounding"), stats.rounding.has_value());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, BackendContract, ::testing::ValuesIn(BackendNames()),

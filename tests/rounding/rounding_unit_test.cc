@@ -254,6 +254,11 @@ TEST(RoundingPipeline, RepairKeepLaneWhenTheRoundedLanesAreBlocked) {
   ASSERT_EQ(s.status, Status::kFeasible) << s.message;
   EXPECT_NE(s.message.find("repair R2 (keep lane 0)"), std::string::npos) << s.message;
   EXPECT_EQ(s.plan.lane, std::vector<int>(20, 0));
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_EQ(s.stats.rounding->plan_step, "R2");
+  EXPECT_FALSE(s.stats.rounding->threshold.has_value());
+  EXPECT_EQ(s.stats.rounding->repairs_tried, std::vector<std::string>{"R2"});
+  EXPECT_EQ(s.stats.qps_solved, s.nodes);
   EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
 }
 
@@ -262,6 +267,10 @@ TEST(RoundingPipeline, RepairReturnsToOwnLaneAtTheFirstFeasibleStep) {
   const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0));
   ASSERT_EQ(s.status, Status::kFeasible) << s.message;
   EXPECT_NE(s.message.find("repair R3 (own lane from step 1)"), std::string::npos) << s.message;
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_EQ(s.stats.rounding->plan_step, "R3");
+  EXPECT_EQ(s.stats.rounding->return_step, 1);
+  EXPECT_EQ(s.stats.rounding->repairs_tried, (std::vector<std::string>{"R2", "R3"}));
   EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
 }
 
@@ -272,6 +281,10 @@ TEST(RoundingPipeline, WithoutRepairABlockedRoundingIsNoSolution) {
   const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0), settings);
   EXPECT_EQ(s.status, Status::kNoSolution) << s.message;
   EXPECT_NE(s.message.find("polish QP infeasible"), std::string::npos) << s.message;
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_TRUE(s.stats.rounding->plan_step.empty());
+  EXPECT_TRUE(s.stats.rounding->repairs_tried.empty());
+  EXPECT_FALSE(s.stats.first_incumbent_ms.has_value());
 }
 
 TEST(RoundingPipeline, ThresholdDecidesTheLanes) {
@@ -282,10 +295,14 @@ TEST(RoundingPipeline, ThresholdDecidesTheLanes) {
   const solvers::Solution low = RunFake(instance, PointWithLanes(instance, 0.3), settings);
   ASSERT_EQ(low.status, Status::kFeasible) << low.message;
   EXPECT_EQ(low.plan.lane, std::vector<int>(20, 0));
+  ASSERT_TRUE(low.stats.rounding.has_value());
+  EXPECT_EQ(low.stats.rounding->plan_step, "rounding");
+  EXPECT_EQ(low.stats.rounding->threshold, 0.5);
   settings.threshold = 0.25;
   const solvers::Solution high = RunFake(instance, PointWithLanes(instance, 0.3), settings);
   ASSERT_EQ(high.status, Status::kFeasible) << high.message;
   EXPECT_EQ(high.plan.lane, std::vector<int>(20, 1));
+  EXPECT_EQ(high.stats.rounding->threshold, 0.25);
 }
 
 TEST(RoundingPipeline, EngineFailuresBecomeCleanStatuses) {
