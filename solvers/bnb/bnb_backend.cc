@@ -30,12 +30,8 @@ Solution BnbBackend::SolveValidated(const formulation::Instance& instance, const
 
   DisjunctiveSearch search(instance, step_options, settings_.limits);
   const SearchResult r = search.Run(deadline, incumbent, incumbent_objective);
-  out.nodes = r.nodes;
-  out.stats.nodes_explored = r.nodes;
-  out.stats.qps_solved = r.qps_solved;
-  out.stats.nodes_inherited = r.nodes_inherited;
-  out.stats.root_bound = r.root_bound;
-  out.stats.first_incumbent_ms = r.first_incumbent_ms;
+  out.nodes = r.stats.nodes_explored;
+  out.stats = r.stats;
   out.message = r.message;
   if (r.has_plan) {
     out.plan = r.plan;

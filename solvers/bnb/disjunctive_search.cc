@@ -83,7 +83,7 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
   }
   SetRows(j, &option, child.bounds);
   const qp::QpResult& r = solver_.Solve(model_.problem(), &child.working_set);
-  ++result_.qps_solved;
+  ++result_.stats.qps_solved;
   SetRows(j, nullptr, parent.bounds);
   q = base_q_;  // a second QP at the same node: it does not count as a node
   if (r.status == qp::QpStatus::kInfeasible) return kInf;
@@ -166,7 +166,7 @@ double DisjunctiveSearch::PruneLevel() const {
 }
 
 bool DisjunctiveSearch::LimitReached() {
-  if (!stopped_ && (result_.nodes >= limits_.node_limit || deadline_->Expired())) stopped_ = true;
+  if (!stopped_ && (result_.stats.nodes_explored >= limits_.node_limit || deadline_->Expired())) stopped_ = true;
   return stopped_;
 }
 
@@ -181,7 +181,7 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
     result_.has_plan = true;
     result_.plan = *incumbent;
     result_.objective = incumbent_objective;
-    result_.first_incumbent_ms = 0.0;
+    result_.stats.first_incumbent_ms = 0.0;
   }
   auto proven_infeasible = [&](std::string why) {
     result_.complete = true;
@@ -202,8 +202,8 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   if (!Narrow(0, start, &root.bounds)) return proven_infeasible("the reachable positions leave every option of some step");
   SetRows(1, nullptr, root.bounds);
   const qp::QpResult& relaxation = solver_.Solve(model_.problem());
-  ++result_.nodes;
-  ++result_.qps_solved;
+  ++result_.stats.nodes_explored;
+  ++result_.stats.qps_solved;
   if (relaxation.status == qp::QpStatus::kInfeasible) return proven_infeasible("the root relaxation is infeasible");
   if (relaxation.status != qp::QpStatus::kOptimal) {
     result_.certified = false;
@@ -214,7 +214,7 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   root.working_set = relaxation.working_set;
   root.qp_objective = relaxation.objective;
   root.bound = Bound(root.qp_objective, 0, root.bounds.forced_after);
-  result_.root_bound = root.bound;
+  result_.stats.root_bound = root.bound;
   Dive(0, root);
 
   result_.complete = !stopped_;
@@ -227,7 +227,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
   const int horizon = instance_.horizon;
   if (depth == horizon) {
     if (!result_.has_plan || node.bound < result_.objective) {
-      if (!result_.has_plan) result_.first_incumbent_ms = deadline_->ElapsedMs();
+      if (!result_.has_plan) result_.stats.first_incumbent_ms = deadline_->ElapsedMs();
       result_.has_plan = true;
       result_.objective = node.bound;
       result_.plan.u.assign(node.x.data(), node.x.data() + horizon);
@@ -252,7 +252,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
     Node& c = child.node;
     c.bounds = node.bounds;
     if (!Narrow(j, option, &c.bounds)) continue;  // no plan below: pruned without a QP
-    ++result_.nodes;
+    ++result_.stats.nodes_explored;
     c.lanes_used = node.lanes_used + option.lane;
     // The child's QP optimum is at least the parent's: its lane terms alone may prune it.
     c.bound = Bound(node.qp_objective, c.lanes_used, c.bounds.forced_after);
@@ -261,14 +261,14 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
       continue;
     }
     if (Satisfies(j, option, c.bounds, node.x)) {
-      ++result_.nodes_inherited;
+      ++result_.stats.nodes_inherited;
       c.x = node.x;
       c.working_set = node.working_set;
       c.qp_objective = node.qp_objective;
     } else {
       SetRows(j, &option, c.bounds);
       const qp::QpResult& r = solver_.Solve(model_.problem(), &node.working_set);
-      ++result_.qps_solved;
+      ++result_.stats.qps_solved;
       SetRows(j, nullptr, node.bounds);
       if (r.status == qp::QpStatus::kInfeasible) continue;
       if (r.status != qp::QpStatus::kOptimal) {

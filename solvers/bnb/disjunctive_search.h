@@ -32,6 +32,7 @@
 #include "solvers/deadline.h"
 #include "solvers/qp/active_set_solver.h"
 #include "solvers/search_limits.h"
+#include "solvers/solution.h"
 
 namespace overtake::solvers::bnb {
 
@@ -42,11 +43,9 @@ struct SearchResult {
   formulation::Plan plan;
   double objective = std::numeric_limits<double>::infinity();
   double bound = -std::numeric_limits<double>::infinity();  // proven lower bound on the optimum
-  std::int64_t nodes = 0;
-  std::int64_t qps_solved = 0;        // root, child and Lagrangian-bound QPs
-  std::int64_t nodes_inherited = 0;   // children that took the parent's optimum without a QP
-  std::optional<double> root_bound;   // the root's bound, when its QP was solved
-  std::optional<double> first_incumbent_ms;  // deadline time of the first plan (0: the given incumbent)
+  // Nodes (the counter of the node limit), QPs (root, children, Lagrangian bounds), inherited
+  // children, the root's bound, the deadline time of the first plan (0: the given incumbent).
+  solvers::SearchStats stats;
   std::string message;
 };
 

@@ -42,21 +42,19 @@ Solution EnumBackend::SolveValidated(const formulation::Instance& instance, cons
   SideSearchStats stats;
   bool stopped = false;
   for (const std::vector<int>& lanes : LaneSequences(instance.horizon, instance.ego.lane, settings_.max_switches)) {
-    if (deadline.Expired() || stats.nodes >= settings_.limits.node_limit) {
+    if (deadline.Expired() || stats.search.nodes_explored >= settings_.limits.node_limit) {
       stopped = true;
       break;
     }
     search.Solve(lanes, settings_.limits, deadline, &incumbent, &stats);
   }
   stopped = stopped || stats.stopped;
-  out.nodes = stats.nodes;
-  out.stats.nodes_explored = stats.nodes;
-  out.stats.qps_solved = stats.qps_solved;
-  out.stats.nodes_inherited = stats.nodes_inherited;
-  if (stats.qps_solved > 0) out.stats.root_bound = stats.least_root_bound;
-  out.stats.first_incumbent_ms = incumbent.found && !stats.first_incumbent_ms ? 0.0 : stats.first_incumbent_ms;
+  out.nodes = stats.search.nodes_explored;
+  out.stats = stats.search;
+  if (incumbent.found && !out.stats.first_incumbent_ms) out.stats.first_incumbent_ms = 0.0;  // the warm start
   const bool proven = all_sequences && !stopped && !stats.uncertain;
-  const std::string limit = stats.nodes >= settings_.limits.node_limit ? "the node limit" : "the time limit";
+  const std::string limit =
+      stats.search.nodes_explored >= settings_.limits.node_limit ? "the node limit" : "the time limit";
   if (incumbent.found) {
     out.plan = incumbent.plan;
     out.objective = incumbent.objective;

@@ -24,7 +24,9 @@ double SideSearch::PruneLevel() const {
   return incumbent_->found ? limits_->PruneLevel(incumbent_->objective) : kInf;
 }
 
-bool SideSearch::LimitReached() const { return deadline_->Expired() || stats_->nodes >= limits_->node_limit; }
+bool SideSearch::LimitReached() const {
+  return deadline_->Expired() || stats_->search.nodes_explored >= limits_->node_limit;
+}
 
 void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
                        Incumbent* incumbent, SideSearchStats* stats) {
@@ -59,16 +61,17 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
       else open_.push_back(pair);
     }
   }
-  ++stats_->nodes;
+  ++stats_->search.nodes_explored;
   const qp::QpResult& root = solver_.Solve(model_.problem());
-  ++stats_->qps_solved;
+  ++stats_->search.qps_solved;
   if (root.status == qp::QpStatus::kInfeasible) return;
   if (root.status != qp::QpStatus::kOptimal) {
     stats_->uncertain = true;
     return;
   }
   const double objective = root.objective;
-  stats_->least_root_bound = std::min(stats_->least_root_bound, objective + model_.constant() + lane_cost_);
+  const double root_bound = objective + model_.constant() + lane_cost_;
+  if (!stats_->search.root_bound || root_bound < *stats_->search.root_bound) stats_->search.root_bound = root_bound;
   if (objective + model_.constant() + lane_cost_ >= PruneLevel()) {
     stats_->least_open_bound = std::min(stats_->least_open_bound, objective + model_.constant() + lane_cost_);
     return;
@@ -90,7 +93,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     return;
   }
   if (k == open_.size()) {
-    if (!incumbent_->found) stats_->first_incumbent_ms = deadline_->ElapsedMs();
+    if (!incumbent_->found) stats_->search.first_incumbent_ms = deadline_->ElapsedMs();
     incumbent_->found = true;
     incumbent_->objective = bound;
     incumbent_->plan.u.assign(x.data(), x.data() + instance_.horizon);
@@ -106,13 +109,13 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     if (behind ? !pair.behind_possible : !pair.ahead_possible) continue;
     const Side& side = behind ? pair.behind : pair.ahead;
     SetRow(row, side);
-    ++stats_->nodes;
+    ++stats_->search.nodes_explored;
     if (Holds(side, x)) {
-      ++stats_->nodes_inherited;
+      ++stats_->search.nodes_inherited;
       Branch(k + 1, x, working_set, objective);
     } else {
       const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
-      ++stats_->qps_solved;
+      ++stats_->search.qps_solved;
       if (r.status == qp::QpStatus::kOptimal) {
         const Eigen::VectorXd child_x = r.x;
         const qp::WorkingSet child_ws = r.working_set;

@@ -25,6 +25,7 @@
 #include "solvers/deadline.h"
 #include "solvers/qp/active_set_solver.h"
 #include "solvers/search_limits.h"
+#include "solvers/solution.h"
 
 namespace overtake::solvers::enumeration {
 
@@ -35,11 +36,10 @@ struct Incumbent {
 };
 
 struct SideSearchStats {
-  std::int64_t nodes = 0;
-  std::int64_t qps_solved = 0;       // root and child QPs
-  std::int64_t nodes_inherited = 0;  // sides that held at the parent's optimum (no QP)
-  double least_root_bound = std::numeric_limits<double>::infinity();  // over the sequences' root QPs
-  std::optional<double> first_incumbent_ms;  // deadline time when `incumbent` was first found here
+  // Nodes (the counter of the node limit), root and child QPs, sides that held at the parent's
+  // optimum (no QP), the least root bound over the sequences, the deadline time when
+  // `incumbent` was first found here.
+  solvers::SearchStats search;
   bool stopped = false;    // the deadline or the node limit stopped a sequence's search
   bool uncertain = false;  // some node QP neither solved nor proved infeasible
   double least_open_bound = std::numeric_limits<double>::infinity();  // bounds of cut-off nodes
@@ -50,7 +50,8 @@ class SideSearch {
   SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable);
 
   // Improves `incumbent` with the best plan of lane sequence `lanes` (H values).
-  // `limits`: gaps and node limit (stats->nodes counts towards it); the deadline carries the time limit.
+  // `limits`: gaps and node limit (stats->search.nodes_explored counts towards it); the deadline
+  // carries the time limit.
   void Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
              Incumbent* incumbent, SideSearchStats* stats);
 

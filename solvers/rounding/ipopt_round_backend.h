@@ -7,34 +7,29 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/configured_backend.h"
+#include "solvers/nlp/ipopt_qp.h"
 #include "solvers/rounding/pipeline_settings.h"
+#include "solvers/rounding/relaxation.h"
+#include "solvers/rounding/rounding_backend.h"
 #include "solvers/settings.h"
 
 namespace overtake::rounding {
 
 struct IpoptRoundSettings {
+  static constexpr std::string_view kName = "ipopt-round";
   double time_limit_ms = 500.0;  // wall-time limit of one solve, ms (relaxation + polish + repairs)
   PipelineSettings pipeline;     // rounding, threshold sweep, polish and repairs (keys threshold, ...)
-  double tolerance = 1e-8;       // Ipopt `tol`: desired scaled KKT error of the relaxation
-  int max_iterations = 3000;     // Ipopt `max_iter`: interior-point iterations of the relaxation
-  int print_level = 0;           // Ipopt `print_level`: 0 silent .. 12 verbose (process stdout)
+  // Ipopt's options of the relaxation; the keys are tolerance (`tol`), max_iterations
+  // (`max_iter`) and print_level (0 silent .. 12 verbose, process stdout). Its wall and CPU
+  // limits are the time left of each solve.
+  nlp::IpoptQpSettings ipopt;
 
   std::vector<solvers::SettingField> Fields();
   bool IsValid(std::string* why) const;
   double TimeLimitMs() const { return time_limit_ms; }
+  RelaxationEngine MakeEngine() const;
 };
 
-class IpoptRoundBackend final : public solvers::ConfiguredBackend<IpoptRoundSettings> {
- public:
-  using ConfiguredBackend::ConfiguredBackend;
-
-  std::string_view name() const override { return "ipopt-round"; }
-  bool IsExact(const formulation::Instance&) const override { return false; }
-
- private:
-  solvers::Solution SolveValidated(const formulation::Instance& instance, const solvers::SolveOptions& options,
-                                   const solvers::Deadline& deadline) override;
-};
+using IpoptRoundBackend = RoundingBackend<IpoptRoundSettings>;
 
 }  // namespace overtake::rounding
