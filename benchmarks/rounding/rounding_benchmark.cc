@@ -7,7 +7,7 @@
 // of the relative gap (objective - optimum) / max(1, |optimum|) over the instances where bnb
 // is optimal and the backend found a plan, the success rate (plans found / instances bnb
 // proved feasible), and the status counts. `--summary_only` skips the timing part.
-// Backend settings: OVERTAKE_ROUND_SET="consistent_sides=1,threshold=0.4" applies to both;
+// Backend settings: OVERTAKE_ROUND_SET="consistent_sides=false,threshold_sweep=repair" applies to both;
 // OVERTAKE_ROUND_VERBOSE=1 prints one line per instance and backend.
 #include <benchmark/benchmark.h>
 
