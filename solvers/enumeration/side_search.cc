@@ -21,15 +21,17 @@ bool SideSearch::Holds(const Side& side, const Eigen::VectorXd& x) const {
 }
 
 double SideSearch::PruneLevel() const {
-  if (!incumbent_->found) return kInf;
-  return incumbent_->objective - std::max(absolute_gap_, relative_gap_ * std::abs(incumbent_->objective));
+  return incumbent_->found ? limits_->PruneLevel(incumbent_->objective) : kInf;
 }
 
-void SideSearch::Solve(const std::vector<int>& lanes, double absolute_gap, double relative_gap,
-                       const Deadline& deadline, Incumbent* incumbent, SideSearchStats* stats) {
+bool SideSearch::LimitReached() const {
+  return deadline_->Expired() || stats_->search.nodes_explored >= limits_->node_limit;
+}
+
+void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
+                       Incumbent* incumbent, SideSearchStats* stats) {
   lanes_ = &lanes;
-  absolute_gap_ = absolute_gap;
-  relative_gap_ = relative_gap;
+  limits_ = &limits;
   deadline_ = &deadline;
   incumbent_ = incumbent;
   stats_ = stats;
@@ -59,14 +61,17 @@ void SideSearch::Solve(const std::vector<int>& lanes, double absolute_gap, doubl
       else open_.push_back(pair);
     }
   }
-  ++stats_->nodes;
+  ++stats_->search.nodes_explored;
   const qp::QpResult& root = solver_.Solve(model_.problem());
+  ++stats_->search.qps_solved;
   if (root.status == qp::QpStatus::kInfeasible) return;
   if (root.status != qp::QpStatus::kOptimal) {
     stats_->uncertain = true;
     return;
   }
   const double objective = root.objective;
+  const double root_bound = objective + model_.constant() + lane_cost_;
+  if (!stats_->search.root_bound || root_bound < *stats_->search.root_bound) stats_->search.root_bound = root_bound;
   if (objective + model_.constant() + lane_cost_ >= PruneLevel()) {
     stats_->least_open_bound = std::min(stats_->least_open_bound, objective + model_.constant() + lane_cost_);
     return;
@@ -82,12 +87,13 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     stats_->least_open_bound = std::min(stats_->least_open_bound, bound);
     return;
   }
-  if (deadline_->Expired()) {
+  if (LimitReached()) {
     stats_->stopped = true;
     stats_->least_open_bound = std::min(stats_->least_open_bound, bound);
     return;
   }
   if (k == open_.size()) {
+    if (!incumbent_->found) stats_->search.first_incumbent_ms = deadline_->ElapsedMs();
     incumbent_->found = true;
     incumbent_->objective = bound;
     incumbent_->plan.u.assign(x.data(), x.data() + instance_.horizon);
@@ -103,11 +109,13 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     if (behind ? !pair.behind_possible : !pair.ahead_possible) continue;
     const Side& side = behind ? pair.behind : pair.ahead;
     SetRow(row, side);
-    ++stats_->nodes;
+    ++stats_->search.nodes_explored;
     if (Holds(side, x)) {
+      ++stats_->search.nodes_inherited;
       Branch(k + 1, x, working_set, objective);
     } else {
       const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
+      ++stats_->search.qps_solved;
       if (r.status == qp::QpStatus::kOptimal) {
         const Eigen::VectorXd child_x = r.x;
         const qp::WorkingSet child_ws = r.working_set;

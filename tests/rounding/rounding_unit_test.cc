@@ -12,9 +12,11 @@
 #include "formulation/feasibility.h"
 #include "formulation/reachable_set.h"
 #include "solvers/nlp/ipopt_qp.h"
+#include "solvers/qp/dual_bound.h"
 #include "solvers/registry.h"
 #include "solvers/rounding/ipopt_relaxation.h"
 #include "solvers/rounding/nlopt_relaxation.h"
+#include "solvers/rounding/pipeline_steps.h"
 #include "solvers/rounding/relaxation_rounding.h"
 #include "tests/support/random_instance.h"
 #include "tests/support/scenes.h"
@@ -82,13 +84,45 @@ TEST(RoundingBackends, RejectBadSettingsNamingTheKey) {
     expect_error(b, "threshold", "0");
     expect_error(b, "threshold", "1.5");
     expect_error(b, "time_limit_ms", "-1");
-    expect_error(b, "threshold_sweep", "3");
+    expect_error(b, "threshold_sweep", "2");  // the old integer code: now a named option
+    expect_error(b, "threshold_sweep", "sometimes");
     expect_error(b, "no_such_key", "1");
   }
   expect_error("ipopt-round", "print_level", "13");
   expect_error("ipopt-round", "tolerance", "0");
   expect_error("nlopt-round", "max_evaluations", "0");
   expect_error("nlopt-round", "print_level", "3");
+}
+
+TEST(RoundingBackends, ThresholdSweepIsAChoiceWithNamedOptions) {
+  for (const std::string& b : kBackends) {
+    for (const char* name : {"off", "repair", "always"}) EXPECT_NO_THROW(solvers::Create(b, {{"threshold_sweep", name}}));
+    try {
+      solvers::Create(b, {{"threshold_sweep", "1"}});
+      ADD_FAILURE() << b << ": threshold_sweep = 1 accepted";
+    } catch (const solvers::SettingsError& e) {
+      // The error names the key and lists every option.
+      EXPECT_NE(std::string(e.what()).find("solver." + b + ".threshold_sweep"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("off | repair | always"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("\"1\""), std::string::npos) << e.what();
+    }
+  }
+  // `overtake backends` lists the choice with its default and options.
+  for (const solvers::BackendInfo& info : solvers::ListBackends()) {
+    if (info.name != "ipopt-round" && info.name != "nlopt-round") continue;
+    bool found = false;
+    for (const solvers::SettingDescription& s : info.settings) {
+      if (s.name != "threshold_sweep") continue;
+      found = true;
+      EXPECT_EQ(s.type, "choice");
+      EXPECT_EQ(s.default_value, "always");
+      ASSERT_EQ(s.options.size(), 3u);
+      EXPECT_EQ(s.options[0].name, "off");
+      EXPECT_EQ(s.options[1].name, "repair");
+      EXPECT_FALSE(s.options[2].help.empty());
+    }
+    EXPECT_TRUE(found) << info.name;
+  }
 }
 
 TEST(RoundingBackends, EmptyRoadIsSolvedWithATightBound) {
@@ -220,6 +254,11 @@ TEST(RoundingPipeline, RepairKeepLaneWhenTheRoundedLanesAreBlocked) {
   ASSERT_EQ(s.status, Status::kFeasible) << s.message;
   EXPECT_NE(s.message.find("repair R2 (keep lane 0)"), std::string::npos) << s.message;
   EXPECT_EQ(s.plan.lane, std::vector<int>(20, 0));
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_EQ(s.stats.rounding->plan_step, "R2");
+  EXPECT_FALSE(s.stats.rounding->threshold.has_value());
+  EXPECT_EQ(s.stats.rounding->repairs_tried, std::vector<std::string>{"R2"});
+  EXPECT_EQ(s.stats.qps_solved, s.nodes);
   EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
 }
 
@@ -228,6 +267,10 @@ TEST(RoundingPipeline, RepairReturnsToOwnLaneAtTheFirstFeasibleStep) {
   const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0));
   ASSERT_EQ(s.status, Status::kFeasible) << s.message;
   EXPECT_NE(s.message.find("repair R3 (own lane from step 1)"), std::string::npos) << s.message;
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_EQ(s.stats.rounding->plan_step, "R3");
+  EXPECT_EQ(s.stats.rounding->return_step, 1);
+  EXPECT_EQ(s.stats.rounding->repairs_tried, (std::vector<std::string>{"R2", "R3"}));
   EXPECT_TRUE(formulation::CheckFeasibility(instance, s.plan).feasible);
 }
 
@@ -238,20 +281,28 @@ TEST(RoundingPipeline, WithoutRepairABlockedRoundingIsNoSolution) {
   const solvers::Solution s = RunFake(instance, PointWithLanes(instance, 1.0), settings);
   EXPECT_EQ(s.status, Status::kNoSolution) << s.message;
   EXPECT_NE(s.message.find("polish QP infeasible"), std::string::npos) << s.message;
+  ASSERT_TRUE(s.stats.rounding.has_value());
+  EXPECT_TRUE(s.stats.rounding->plan_step.empty());
+  EXPECT_TRUE(s.stats.rounding->repairs_tried.empty());
+  EXPECT_FALSE(s.stats.first_incumbent_ms.has_value());
 }
 
 TEST(RoundingPipeline, ThresholdDecidesTheLanes) {
   const Instance instance = ts::SlowLeader();
   PipelineSettings settings;
-  settings.threshold_sweep = 0;
+  settings.threshold_sweep = ThresholdSweep::kOff;
   settings.threshold = 0.5;
   const solvers::Solution low = RunFake(instance, PointWithLanes(instance, 0.3), settings);
   ASSERT_EQ(low.status, Status::kFeasible) << low.message;
   EXPECT_EQ(low.plan.lane, std::vector<int>(20, 0));
+  ASSERT_TRUE(low.stats.rounding.has_value());
+  EXPECT_EQ(low.stats.rounding->plan_step, "rounding");
+  EXPECT_EQ(low.stats.rounding->threshold, 0.5);
   settings.threshold = 0.25;
   const solvers::Solution high = RunFake(instance, PointWithLanes(instance, 0.3), settings);
   ASSERT_EQ(high.status, Status::kFeasible) << high.message;
   EXPECT_EQ(high.plan.lane, std::vector<int>(20, 1));
+  EXPECT_EQ(high.stats.rounding->threshold, 0.25);
 }
 
 TEST(RoundingPipeline, EngineFailuresBecomeCleanStatuses) {
@@ -299,7 +350,7 @@ TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
   r.x = ipopt.x;
   r.row_duals = ipopt.row_duals;
   r.bound_duals = ipopt.bound_duals;
-  const std::optional<double> tight = DualBound(enc.qp, r);
+  const std::optional<double> tight = qp::DualBound(enc.qp, r.row_duals, r.bound_duals);
   ASSERT_TRUE(tight.has_value());
   EXPECT_LE(*tight, ipopt.objective + 1e-9);
   EXPECT_GE(*tight, ipopt.objective - 1e-5 * (1 + std::abs(ipopt.objective)));
@@ -308,13 +359,13 @@ TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
   RelaxationResult zero = r;
   std::fill(zero.row_duals.begin(), zero.row_duals.end(), 0.0);
   std::fill(zero.bound_duals.begin(), zero.bound_duals.end(), 0.0);
-  const std::optional<double> weak = DualBound(enc.qp, zero);
+  const std::optional<double> weak = qp::DualBound(enc.qp, zero.row_duals, zero.bound_duals);
   ASSERT_TRUE(weak.has_value());
   EXPECT_LE(*weak, *tight + 1e-9);
 
   RelaxationResult none = r;
   none.row_duals.clear();
-  EXPECT_FALSE(DualBound(enc.qp, none).has_value());
+  EXPECT_FALSE(qp::DualBound(enc.qp, none.row_duals, none.bound_duals).has_value());
 }
 
 TEST(PolishQp, HasOneRowPerActiveDisjunctionPlusC2) {
