@@ -18,14 +18,18 @@ python3 scripts/summarize_solutions.py "$out"/solutions-*.jsonl
 
 if "$overtake" simulate --help >/dev/null 2>&1; then
   echo
-  echo "== closed loop in SUMO: experiments/configs/demo.toml in three modes =="
-  for mode in single cooperative global; do
-    "$overtake" simulate --config experiments/configs/demo.toml --set cav.mode="$mode" \
-      --out "$out/sim-$mode" > /dev/null 2> "$out/sim-$mode.log"
-    bash experiments/figures/space_time.sh "$out/sim-$mode" > /dev/null
+  echo "== closed loop in SUMO: experiments/configs/demo.toml in three modes, safe and paper controllers =="
+  runs=()
+  for profile in safe paper; do
+    for mode in single cooperative global; do
+      run="sim-$mode"; [ "$profile" = paper ] && run="sim-$mode-paper"
+      "$overtake" simulate --config experiments/configs/demo.toml --set cav.mode="$mode" \
+        --set control.profile="$profile" --out "$out/$run" > /dev/null 2> "$out/$run.log"
+      bash experiments/figures/space_time.sh "$out/$run" > /dev/null
+      runs+=("$out/$run")
+    done
   done
-  python3 scripts/summarize_runs.py "$out"/sim-single "$out"/sim-cooperative "$out"/sim-global \
-    --figure "$out/overtakes_by_mode.png"
+  python3 scripts/summarize_runs.py "${runs[@]}" --figure "$out/overtakes_by_mode.png"
   echo "figures: $out/sim-*/space_time.png, $out/overtakes_by_mode.png"
 fi
 

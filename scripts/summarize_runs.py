@@ -11,9 +11,9 @@ def main(args):
         i = args.index("--figure")
         figure = args[i + 1]
         args = args[:i] + args[i + 2:]
-    cols = ["attempts", "successes", "success_ratio", "attempts_per_cav", "cav_collisions",
+    cols = ["attempts", "success_ratio", "attempts_per_cav", "cav_collisions", "conflicts", "standoffs",
             "fallbacks", "mean_speed_cav", "mean_speed_hdv"]
-    print(f"{'run':<28}" + "".join(f"{c:>17}" for c in cols) + f"{'solve p50 ms':>14}{'solve p99 ms':>14}{'RTF':>8}")
+    print(f"{'run':<24}" + "".join(f"{c:>17}" for c in cols) + f"{'solve p50 ms':>14}{'solve p99 ms':>14}{'RTF':>8}")
     table = []
     for run in args:
         m = json.load(open(os.path.join(run, "metrics.json")))
@@ -23,7 +23,7 @@ def main(args):
         for c in cols:
             v = m.get(c, float("nan"))
             cells.append(f"{v:>17.3f}" if isinstance(v, float) else f"{v!s:>17}")
-        print(f"{os.path.basename(run):<28}" + "".join(cells) + f"{solve.get('p50', float('nan')):>14.3f}"
+        print(f"{os.path.basename(run):<24}" + "".join(cells) + f"{solve.get('p50', float('nan')):>14.3f}"
               f"{solve.get('p99', float('nan')):>14.3f}{t.get('real_time_factor', float('nan')):>8.1f}")
         table.append((os.path.basename(run), m.get("attempts_per_cav", 0), m.get("success_ratio", 0) or 0))
     if figure:
