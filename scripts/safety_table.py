@@ -90,7 +90,7 @@ def main():
             cells = [cell([value(r, k) for r in runs], fmt) for _, k, fmt in COLUMNS]
             print(f"| {flow:g} | {label} | {len(runs)} | " + " | ".join(cells) + " |")
     print()
-    print("Targets (safe profile, mean over seeds):")
+    print("Targets (safe profile; counts summed over the seeds, the rest means over seeds):")
     for flow in flows:
         notes = []
         for mode in ("single", "cooperative", "global"):
@@ -101,7 +101,8 @@ def main():
             totals = {k: sum(value(r, k) or 0 for r in runs) for k in
                       ("cav_collisions", "standoffs", "teleports", "hdv_hard_brakes_cav_caused", "short_aborts",
                        "attempts")}
-            bad = [f"{k} {v:g}" for k, v in totals.items() if k != "attempts" and k != "short_aborts" and v > 0]
+            bad = [f"{k} {v:g} in {len(runs)} runs" for k, v in totals.items()
+                   if k != "attempts" and k != "short_aborts" and v > 0]
             if totals["attempts"] and totals["short_aborts"] / totals["attempts"] > 0.02:
                 bad.append(f"short aborts {totals['short_aborts'] / totals['attempts']:.1%}")
             conflicts = mean_of(groups, flow, label, "conflicts")
@@ -118,7 +119,7 @@ def main():
                 bad.append(f"HDV speed {hdv:.2f} < 98 % of no-overtake {ref:.2f}")
             ratio = mean_of(groups, flow, label, "success_ratio")
             if mode != "single" and ratio is not None and ratio < 0.8:
-                bad.append(f"success ratio {ratio:.2f} < 0.8")
+                bad.append(f"success ratio {ratio:.3f} < 0.8")
             notes.append(f"{mode}: " + ("met" if not bad else "missed (" + "; ".join(bad) + ")"))
         print(f"- flow {flow:g}: " + " · ".join(notes))
 
