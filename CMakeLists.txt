@@ -21,9 +21,11 @@ find_package(NLopt REQUIRED)
 
 include(cmake/overtake_helpers.cmake)
 
+add_subdirectory(io)
 add_subdirectory(formulation)
 add_subdirectory(config)
 add_subdirectory(solvers)
+add_subdirectory(control)
 if(OVERTAKE_WITH_SUMO AND EXISTS ${PROJECT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()

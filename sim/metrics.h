@@ -10,9 +10,13 @@
 
 #include "sim/collisions.h"
 #include "sim/events.h"
-#include "sim/scene.h"
+#include "control/controller.h"
+#include "control/scene.h"
 
 namespace overtake::sim {
+
+// The format tag of metrics.json, checked by every reader (experiments/report/run_metrics.h).
+inline constexpr const char* kMetricsFormat = "overtake-metrics/1";
 
 struct SampleStats {
   int count = 0;
@@ -27,13 +31,12 @@ class Metrics {
 
   bool Measuring(double time) const { return time >= warmup_ - 1e-9; }
   // Per step: time-mean speeds of CAVs and HDVs and the vehicles seen in the measured window.
-  void OnStep(double time, const Scene& scene);
+  void OnStep(double time, const control::Scene& scene);
   void OnArrived(double time, int dir);
   void OnTeleports(int count) { teleports_ += count; }
-  // One MPC solve; fallback_kind 0 none, 1 relaxed re-solve, 2 braking rule.
-  void OnSolve(const std::string& backend, double ms, int fallback_kind, bool measured);
-  // A further solve (the fallback's re-solve): its time only.
-  void OnSolveTime(const std::string& backend, double ms) { solve_ms_[backend].push_back(ms); }
+  // One controller decision: its solve times (the applied solve, the further candidate
+  // solves and the fallback's re-solve), who decided, which problem, what the shield changed.
+  void OnDecision(const std::string& backend, const control::Decision& decision, bool measured);
 
   // metrics.json: attempts (started in the measured window), success ratio, collisions
   // (whole run), speeds, throughput, teleports and fallbacks (whole run).
@@ -48,7 +51,10 @@ class Metrics {
   std::set<std::string> cavs_, hdvs_;
   int arrived_[2] = {0, 0};
   int teleports_ = 0, fallbacks_ = 0, fallbacks_measured_ = 0, solves_ = 0;
-  int fallback_kinds_[3] = {0, 0, 0};
+  std::map<control::FallbackKind, int> fallback_kinds_;
+  std::map<control::PlanKind, long> plan_kinds_;
+  long speed_caps_ = 0, changes_vetoed_ = 0;
+  std::vector<double> period_ms_;  // every solve of a period together
   std::map<std::string, std::vector<double>> solve_ms_;
 };
 

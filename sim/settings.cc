@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "config/choice.h"
+#include "sim/choices.h"
+
 namespace overtake::sim {
 
 bool SimulationSettings::IsValid(std::string* why) const {
@@ -23,26 +26,7 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(traffic.penetration >= 0 && traffic.penetration <= 1)) return fail("traffic.penetration: must be in [0, 1]");
   if (!(traffic.hdv_speed > 0)) return fail("traffic.hdv_speed: must be > 0");
   if (!(traffic.hdv_sigma >= 0 && traffic.hdv_sigma <= 1)) return fail("traffic.hdv_sigma: must be in [0, 1]");
-  if (cav.mode != "single" && cav.mode != "cooperative" && cav.mode != "global")
-    return fail("cav.mode: must be single, cooperative or global, got \"" + cav.mode + "\"");
-  if (!(cav.sensor_range > 0)) return fail("cav.sensor_range: must be > 0");
-  if (!(cav.half_width > 0)) return fail("cav.half_width: must be > 0");
-  if (cav.max_observed < 1) return fail("cav.max_observed: must be >= 1");
-  if (!(cav.comm_range >= 0)) return fail("cav.comm_range: must be >= 0");
-  if (!(cav.v2v_delay >= 0)) return fail("cav.v2v_delay: must be >= 0");
-  if (!(cav.v2v_loss >= 0 && cav.v2v_loss <= 1)) return fail("cav.v2v_loss: must be in [0, 1]");
-  if (cav.memory < 1) return fail("cav.memory: must be >= 1");
-  if (cav.accel_horizon < 0) return fail("cav.accel_horizon: must be >= 0");
-  if (!(cav.length > 0)) return fail("cav.length: must be > 0");
-  if (control.horizon < 1) return fail("control.horizon: must be >= 1");
-  if (!(control.period > 0)) return fail("control.period: must be > 0");
-  if (!(control.limits.v_max > 0)) return fail("control.v_max: must be > 0");
-  if (!(control.limits.a_max > 0)) return fail("control.a_max: must be > 0");
-  if (!(control.limits.a_min < 0)) return fail("control.a_min: must be < 0");
-  if (!(control.time_limit_ms > 0)) return fail("control.time_limit_ms: must be > 0");
-  if (!(control.fallback_margin_scale >= 0 && control.fallback_margin_scale <= 1))
-    return fail("control.fallback_margin_scale: must be in [0, 1]");
-  if (!(control.fallback_decel > 0)) return fail("control.fallback_decel: must be > 0");
+  if (!cav.IsValid(why) || !control.IsValid(why)) return false;
   return true;
 }
 
@@ -62,6 +46,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   run.time_to_teleport = c.Number("sim.time_to_teleport", run.time_to_teleport);
   run.collision_action = c.String("sim.collision_action", run.collision_action);
   run.progress_interval = c.Number("sim.progress_interval", run.progress_interval);
+  run.sumo_ssm = c.Boolean("sim.sumo_ssm", run.sumo_ssm);
 
   TrafficSettings& t = s.traffic;
   t.flow = c.Number("traffic.flow", t.flow);
@@ -74,8 +59,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   t.hdv_opposite_overtaking = c.Boolean("traffic.hdv_opposite_overtaking", t.hdv_opposite_overtaking);
   t.scenario = c.StringList("traffic.scenario", t.scenario);
 
-  CavSettings& v = s.cav;
-  v.mode = c.String("cav.mode", v.mode);
+  control::CavSettings& v = s.cav;
+  v.mode = config::ReadChoice(c, "cav.mode", v.mode);
   v.sensor_range = c.Number("cav.sensor_range", v.sensor_range);
   v.half_width = c.Number("cav.half_width", v.half_width);
   v.max_observed = c.Integer("cav.max_observed", v.max_observed);
@@ -87,8 +72,10 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.accel_horizon = c.Integer("cav.accel_horizon", v.accel_horizon);
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
+  v.unseen_speed = c.Number("cav.unseen_speed", v.unseen_speed);
 
-  ControlSettings& k = s.control;
+  control::ControlSettings& k = s.control;
+  k.profile = config::ReadChoice(c, "control.profile", k.profile);
   k.horizon = c.Integer("control.horizon", k.horizon);
   k.period = c.Number("control.period", k.period);
   k.limits.v_max = c.Number("control.v_max", k.limits.v_max);
@@ -109,6 +96,24 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.cautious_leaders = c.Boolean("control.cautious_leaders", k.cautious_leaders);
   k.halted_leader_block = c.Boolean("control.halted_leader_block", k.halted_leader_block);
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
+  k.stay_decel = c.Number("control.stay_decel", k.stay_decel);
+  k.pass_gain = c.Number("control.pass_gain", k.pass_gain);
+  k.head_on_time = c.Number("control.head_on_time", k.head_on_time);
+  k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
+  k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
+  control::SelectionLimits& sel = k.selection;
+  const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;
+  sel.own_leaders = c.Integer("control.selection.own_leaders", sel.own_leaders);
+  sel.own_followers = c.Integer("control.selection.own_followers", sel.own_followers);
+  sel.oncoming_leaders = c.Integer("control.selection.oncoming_leaders", oncoming_default);
+  sel.oncoming_followers = c.Integer("control.selection.oncoming_followers", sel.oncoming_followers);
+  control::SafetyModel& m = k.safety;
+  m.ego_brake = c.Number("control.safety.ego_brake", -k.limits.a_min);
+  m.leader_brake = c.Number("control.safety.leader_brake", m.leader_brake);
+  m.min_gap = c.Number("control.safety.min_gap", m.min_gap);
+  m.follower_tau = c.Number("control.safety.follower_tau", m.follower_tau);
+  m.follower_decel = c.Number("control.safety.follower_decel", m.follower_decel);
+  m.sim_step = s.run.step;
 
   std::string why;
   if (!s.IsValid(&why)) throw config::ConfigError(why);

@@ -25,6 +25,14 @@ json ReadJson(const std::filesystem::path& path, bool required) {
   }
 }
 
+// Throws "<path>: format: expected "overtake-metrics/1", got ..." unless `doc` carries that tag.
+void CheckFormat(const json& doc, const std::filesystem::path& path) {
+  const json* format = doc.is_object() && doc.contains("format") ? &doc.at("format") : nullptr;
+  if (format != nullptr && format->is_string() && format->get<std::string>() == kMetricsFormat) return;
+  throw std::runtime_error(path.string() + ": format: expected \"" + kMetricsFormat + "\", got " +
+                           (format != nullptr ? format->dump() : "no format (written by an older overtake?)"));
+}
+
 double NumberAt(const json& doc, const char* pointer) {
   const json::json_pointer p(pointer);
   if (!doc.contains(p) || !doc.at(p).is_number()) return std::numeric_limits<double>::quiet_NaN();
@@ -49,10 +57,19 @@ const std::vector<MetricColumn>& MetricColumns() {
       {"mean_speed_hdv", "metrics", "/mean_speed_hdv", "mean HDV speed (m/s)"},
       {"throughput_per_hour", "metrics", "/throughput_per_hour/total", "throughput, both directions (veh/h)"},
       {"fallbacks", "metrics", "/fallbacks", "controller fallbacks"},
+      {"teleports", "metrics", "/teleports", "SUMO teleports (deadlocks)"},
+      {"min_ttc_s", "metrics", "/min_ttc_s", "smallest time-to-collision, CAV-involved (s)"},
+      {"conflicts", "metrics", "/conflicts", "conflicts (TTC <= 1.5 s), CAV-involved"},
+      {"conflicts_head_on", "metrics", "/conflicts_head_on", "head-on conflicts, CAV-involved"},
+      {"hdv_hard_brakes", "metrics", "/hdv_hard_brakes", "HDV hard brakes (> 4.5 m/s²)"},
+      {"hdv_hard_brakes_cav_caused", "metrics", "/hdv_hard_brakes_cav_caused", "HDV hard brakes after a CAV lane change"},
+      {"standoffs", "metrics", "/standoffs", "CAV standoffs in the oncoming lane"},
+      {"short_aborts", "metrics", "/short_aborts", "attempts back within 2 s having passed nobody"},
       {"solve_mean_ms", "timing", "/solve/mean", "MPC solve time, mean (ms)"},
       {"solve_p50_ms", "timing", "/solve/p50", "MPC solve time, median (ms)"},
       {"solve_p99_ms", "timing", "/solve/p99", "MPC solve time, 99th percentile (ms)"},
       {"solve_max_ms", "timing", "/solve/max", "MPC solve time, max (ms)"},
+      {"period_solve_p99_ms", "timing", "/period_solve_ms/p99", "all solves of a period, 99th percentile (ms)"},
       {"wall_s", "timing", "/wall_s", "wall time of the run (s)"},
       {"real_time_factor", "timing", "/real_time_factor", "simulated s per wall s"},
   };
@@ -69,6 +86,7 @@ std::size_t MetricIndex(const std::string& name) {
 
 std::vector<double> ReadRunMetrics(const std::filesystem::path& run_folder) {
   const json metrics = ReadJson(run_folder / "metrics.json", true);
+  CheckFormat(metrics, run_folder / "metrics.json");
   json timing = ReadJson(run_folder / "timing.json", false);
   if (timing.contains("solve_ms") && timing["solve_ms"].is_object() && !timing["solve_ms"].empty()) {
     timing["solve"] = timing["solve_ms"].begin().value();

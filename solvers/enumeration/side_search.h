@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,6 +24,8 @@
 #include "solvers/condensed/condensed_qp.h"
 #include "solvers/deadline.h"
 #include "solvers/qp/active_set_solver.h"
+#include "solvers/search_limits.h"
+#include "solvers/solution.h"
 
 namespace overtake::solvers::enumeration {
 
@@ -33,8 +36,11 @@ struct Incumbent {
 };
 
 struct SideSearchStats {
-  std::int64_t nodes = 0;
-  bool stopped = false;    // the deadline stopped a sequence's search
+  // Nodes (the counter of the node limit), root and child QPs, sides that held at the parent's
+  // optimum (no QP), the least root bound over the sequences, the deadline time when
+  // `incumbent` was first found here.
+  solvers::SearchStats search;
+  bool stopped = false;    // the deadline or the node limit stopped a sequence's search
   bool uncertain = false;  // some node QP neither solved nor proved infeasible
   double least_open_bound = std::numeric_limits<double>::infinity();  // bounds of cut-off nodes
 };
@@ -44,7 +50,9 @@ class SideSearch {
   SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable);
 
   // Improves `incumbent` with the best plan of lane sequence `lanes` (H values).
-  void Solve(const std::vector<int>& lanes, double absolute_gap, double relative_gap, const Deadline& deadline,
+  // `limits`: gaps and node limit (stats->search.nodes_explored counts towards it); the deadline
+  // carries the time limit.
+  void Solve(const std::vector<int>& lanes, const SearchLimits& limits, const Deadline& deadline,
              Incumbent* incumbent, SideSearchStats* stats);
 
  private:
@@ -62,6 +70,7 @@ class SideSearch {
   bool Holds(const Side& side, const Eigen::VectorXd& x) const;
   void SetRow(int r, const Side& side) { model_.SetPositionRow(model_.FirstExtraRow() + r, side.j, side.coeff, side.low, side.high); }
   double PruneLevel() const;
+  bool LimitReached() const;
 
   const formulation::Instance& instance_;
   const formulation::ReachableSet& reachable_;
@@ -71,7 +80,7 @@ class SideSearch {
   std::vector<Pair> open_;  // pairs still to branch on
   const std::vector<int>* lanes_ = nullptr;
   double lane_cost_ = 0.0;
-  double absolute_gap_ = 0.0, relative_gap_ = 0.0;
+  const SearchLimits* limits_ = nullptr;
   const Deadline* deadline_ = nullptr;
   Incumbent* incumbent_ = nullptr;
   SideSearchStats* stats_ = nullptr;

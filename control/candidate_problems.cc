@@ -1,0 +1,79 @@
+#include "control/candidate_problems.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/coverage.h"
+#include "control/stay_plan.h"
+#include "control/virtual_obstacles.h"
+
+namespace overtake::control {
+
+void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::Instance& instance) {
+  if (!(s.oncoming_sight < kUnlimitedSight)) return;
+  for (const Selected& c : s.selected)
+    if (c.lane == formulation::kOncomingLane && c.track.state.dir != s.ego.dir && std::abs(c.z - s.oncoming_sight) < 1.0)
+      return;
+  AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, kUnseenId);
+}
+
+void InflateOncoming(const Situation& s, double accel, formulation::Instance& instance) {
+  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
+    formulation::Vehicle& v = instance.vehicles[p];
+    for (int j = 1; j <= instance.horizon; ++j) {
+      const double t = instance.dt * j;
+      v.s[j] -= accel * t * t / 2;
+      v.v[j] += accel * t;
+    }
+  }
+}
+
+void KeepHeadOnTime(double time, formulation::Instance& instance) {
+  for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
+    formulation::Vehicle& v = instance.vehicles[p];
+    // Oncoming: in the oncoming lane, ahead, and coming closer over the horizon.
+    const bool oncoming = v.lane == formulation::kOncomingLane && v.s.front() >= instance.ego.s &&
+                          v.s.back() < v.s.front() && v.length < kWallLength;
+    if (!oncoming && v.id != kUnseenId) continue;
+    v.length += time * (*std::max_element(v.v.begin(), v.v.end()) + instance.limits.v_max);
+  }
+}
+
+bool OvertakerComing(const Situation& s) {
+  for (const Selected& c : s.selected)
+    if (c.lane == formulation::kOwnLane && c.track.state.dir != s.ego.dir && c.z >= 0) return true;
+  return false;
+}
+
+OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
+  OwnLaneProblems out;
+  formulation::Instance own = s.instance;
+  out.shrunk_rows = ShrinkOwnLaneMargins(own, StayAndBrakePlan(own, settings.stay_decel));
+  const int H = own.horizon;
+  const Selected* leader = OwnLaneLeader(s);
+  if (leader && !OvertakerComing(s)) {
+    const int index = static_cast<int>(leader - s.selected.data());
+    formulation::Instance pass = own;
+    CloseOncomingLane(pass, H, H, kReturnWallId);
+    ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
+    AddUnseenVehicle(s, cav, pass);
+    InflateOncoming(s, settings.pass_oncoming_accel, pass);
+    KeepHeadOnTime(settings.head_on_time, pass);
+    out.pass = std::move(pass);
+  }
+  out.stay = std::move(own);
+  CloseOncomingLane(out.stay, 1, H, kStayWallId);
+  return out;
+}
+
+formulation::Instance CommittedProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
+  formulation::Instance committed = s.instance;
+  AddUnseenVehicle(s, cav, committed);
+  KeepHeadOnTime(settings.head_on_time, committed);
+  CloseOncomingLane(committed, committed.horizon, committed.horizon, kReturnWallId);
+  return committed;
+}
+
+}  // namespace overtake::control

@@ -1,0 +1,73 @@
+// The problems the safe controller profile solves in one period, each an ordinary instance
+// of the paper's problem with virtual obstacles (virtual_obstacles.h), so that every
+// backend solves each exactly:
+//   in the own lane:
+//     stay: the oncoming lane closed at every step, own-lane margins shrunk to what the
+//           stay-and-brake plan keeps (stay_plan.h): always feasible;
+//     pass: the same own-lane data, back in the own lane at step H (D(H) = 0) and ahead of
+//           the own-lane leader there: the oncoming lane is entered only on a plan that
+//           completes the pass within the horizon (commitment);
+//     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
+//     both keep an extra head-on time to oncoming vehicles (KeepHeadOnTime);
+//     no pass problem while an opposite-direction vehicle is ahead in the own lane (one
+//     overtaking towards the ego): it yields, so that two CAVs never pass towards each other
+//     (each predicts the other to stay in its oncoming lane, and the first one out is left
+//     with no own-lane gap to return to: a head-on standoff, measured at flow 4);
+//     the pass problem also with every known oncoming vehicle predicted to close in faster,
+//     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
+//     only with room for the prediction errors that accumulate while it runs, so that the
+//     committed problem of the next periods stays feasible (decisive, not chattering);
+//   in the oncoming lane:
+//     committed: the paper's instance with D(H) = 0: a plan back in the own lane (ahead
+//           or behind) within the horizon, with the unseen oncoming vehicle; the paper's
+//           instance itself if there is none.
+#pragma once
+
+#include <optional>
+
+#include "control/settings.h"
+#include "control/situation.h"
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+inline constexpr const char* kStayWallId = "stay_in_lane";
+inline constexpr const char* kReturnWallId = "back_by_horizon";
+inline constexpr const char* kPassWallId = "ahead_of_leader";
+inline constexpr const char* kUnseenId = "unseen_oncoming";
+
+struct OwnLaneProblems {
+  formulation::Instance stay;
+  std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader, or
+                                              // while an overtaker comes towards the ego
+  int shrunk_rows = 0;                         // own-lane rows moved by ShrinkOwnLaneMargins
+};
+
+// For a CAV in its own lane (situation.instance.ego.lane == 0).
+OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSettings& settings,
+                                  const CavSettings& cav);
+
+// For a CAV in the oncoming lane: the instance with D(H) = 0.
+formulation::Instance CommittedProblem(const Situation& situation, const ControlSettings& settings,
+                                       const CavSettings& cav);
+
+// The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
+void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
+
+// Head-on time: every oncoming vehicle of `instance` (in the oncoming lane, ahead of the ego
+// and closing in over the horizon; or the unseen body) gets T (max_j v̂q(j) + v̄) of extra length on the side facing the ego, so that the
+// paper's margin M0 + ... + (Ml/v̄)(u + v̂q) grows by at least T times the closing speed
+// (u <= v̄): in the oncoming lane the ego keeps a time-to-collision of T more than the
+// paper's Ml/v̄ (0.5 s). Its reference point ŝq (the far end) stays, so no row changes side:
+// moving ŝq instead would carry a close oncoming vehicle to the ego's far side, where (C4)
+// reads "already passed" (a head-on collision in the first step, measured at flow 8).
+void KeepHeadOnTime(double time, formulation::Instance& instance);
+
+// True when an opposite-direction vehicle is ahead of the ego in its own lane.
+bool OvertakerComing(const Situation& situation);
+
+// Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
+// unlimited or ends at a known oncoming vehicle (which then is the nearest threat).
+void AddUnseenVehicle(const Situation& situation, const CavSettings& cav, formulation::Instance& instance);
+
+}  // namespace overtake::control

@@ -1,0 +1,168 @@
+#include "control/controller.h"
+
+#include <algorithm>
+
+#include "control/candidate_problems.h"
+
+namespace overtake::control {
+
+Decision FallbackDecision(const formulation::Instance& in, const ControlSettings& settings) {
+  Decision d;
+  d.fallback = FallbackKind::kBrake;
+  // Brake at the fallback rate, or at the full rate |A_min| when a vehicle ahead in the
+  // current lane is already inside its clearance Lp + mp(1).
+  double decel = settings.fallback_decel;
+  for (int p = 0; p < static_cast<int>(in.vehicles.size()); ++p) {
+    const formulation::Vehicle& v = in.vehicles[p];
+    const double z = v.s[0] - in.ego.s;
+    // Full braking when braking at b would not stop before the vehicle's predicted stop:
+    // gap < Clearance + v0²/(2b) - v̂p(0)²/(2|A_min|).
+    const double need = in.Clearance(p, 1) + in.ego.v * in.ego.v / (2 * settings.fallback_decel) -
+                        v.v[0] * v.v[0] / (2 * -in.limits.a_min);
+    if (v.lane == in.ego.lane && z >= 0 && z < need) decel = std::max(decel, -in.limits.a_min);
+  }
+  d.target_speed = std::max(0.0, in.ego.v - decel * in.dt);
+  d.target_lane = in.ego.lane;
+  if (in.ego.lane == formulation::kOncomingLane) {
+    bool free = true;
+    for (const formulation::Vehicle& p : in.vehicles) {
+      if (p.lane != formulation::kOwnLane) continue;
+      const double ahead = p.s[0] - p.length - in.ego.s;  // gap to p's rear when p is ahead
+      const double behind = in.ego.s - in.ego.length - p.s[0];
+      // A follower needs its braking distance on top: gap >= g + max(0, v̂p(0) - v0)² / (2 b).
+      const double closing = std::max(0.0, p.v[0] - in.ego.v);
+      const double need_behind = settings.fallback_return_gap + closing * closing / (2 * settings.fallback_decel);
+      // The CAV needs its own braking distance to a slower leader: ahead >= g + max(0, v0 - v̂p(0))² / (2 |A_min|).
+      const double approach = std::max(0.0, in.ego.v - p.v[0]);
+      const double need_ahead = settings.fallback_return_gap + approach * approach / (2 * -in.limits.a_min);
+      if (ahead < need_ahead && behind < need_behind) free = false;
+    }
+    if (free) d.target_lane = formulation::kOwnLane;
+  }
+  return d;
+}
+
+formulation::Plan ShiftPlan(const formulation::Plan& plan) {
+  formulation::Plan out = plan;
+  if (plan.u.size() >= 2) {
+    std::rotate(out.u.begin(), out.u.begin() + 1, out.u.end());
+    out.u.back() = plan.u.back();
+  }
+  if (plan.lane.size() >= 2) {
+    std::rotate(out.lane.begin(), out.lane.begin() + 1, out.lane.end());
+    out.lane.back() = plan.lane.back();
+  }
+  return out;
+}
+
+Controller::Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings, CavSettings cav)
+    : backend_(std::move(backend)), settings_(settings), cav_(cav) {}
+
+solvers::Solution Controller::Solve(const std::string& cav, const formulation::Instance& instance) {
+  solvers::SolveOptions options;
+  options.time_limit_ms = settings_.time_limit_ms;
+  formulation::Plan warm;
+  auto it = previous_.find(cav);
+  if (settings_.warm_start && it != previous_.end() && static_cast<int>(it->second.u.size()) == instance.horizon) {
+    warm = ShiftPlan(it->second);
+    options.warm_start = &warm;
+  }
+  return backend_->Solve(instance, options);
+}
+
+Decision Controller::Apply(const std::string& cav, solvers::Solution solution, PlanKind kind) {
+  Decision d;
+  d.target_speed = solution.plan.u.front();
+  d.target_lane = solution.plan.lane.front();
+  d.plan = kind;
+  previous_[cav] = solution.plan;
+  d.solution = std::move(solution);
+  return d;
+}
+
+namespace {
+
+bool Planned(const solvers::Solution& s) { return solvers::HasPlan(s.status) && !s.plan.u.empty(); }
+
+}  // namespace
+
+Decision Controller::Decide(const std::string& cav, const formulation::Instance& instance) {
+  solvers::Solution solution = Solve(cav, instance);
+  if (Planned(solution)) return Apply(cav, std::move(solution), PlanKind::kPaper);
+  return Fallback(cav, instance, std::move(solution));
+}
+
+Decision Controller::Fallback(const std::string& cav, const formulation::Instance& instance,
+                              solvers::Solution failed) {
+  previous_.erase(cav);
+  Decision d;
+  // Fallback stage 1: the same problem with every margin scaled by fallback_margin_scale.
+  if (settings_.fallback_margin_scale > 0) {
+    formulation::Instance relaxed = instance;
+    relaxed.margins.nominal *= settings_.fallback_margin_scale;
+    relaxed.margins.velocity *= settings_.fallback_margin_scale;
+    relaxed.margins.accel *= settings_.fallback_margin_scale;
+    relaxed.margins.lane *= settings_.fallback_margin_scale;
+    solvers::SolveOptions cold;
+    cold.time_limit_ms = settings_.time_limit_ms;
+    solvers::Solution second = backend_->Solve(relaxed, cold);
+    if (Planned(second)) {
+      d.fallback = FallbackKind::kRelaxed;
+      d.target_lane = second.plan.lane.front();
+      // Staying in the own lane, the relaxed plan must not close in further: u(1) <= v0.
+      d.target_speed = instance.ego.lane == formulation::kOwnLane && d.target_lane == formulation::kOwnLane
+                           ? std::min(second.plan.u.front(), instance.ego.v)
+                           : second.plan.u.front();
+      d.relaxed_solution = std::move(second);
+      d.solution = std::move(failed);
+      return d;
+    }
+    d.relaxed_solution = std::move(second);
+  }
+  // Fallback stage 2: the braking rule.
+  Decision f = FallbackDecision(instance, settings_);
+  f.relaxed_solution = std::move(d.relaxed_solution);
+  f.solution = std::move(failed);
+  return f;
+}
+
+Decision Controller::Decide(const std::string& cav, const Situation& situation) {
+  if (settings_.profile == Profile::kPaper) return Decide(cav, situation.instance);
+  Decision d = DecideSafe(cav, situation);
+  d.shield = ApplySafetyShield(situation, settings_, d.target_speed, d.target_lane);
+  return d;
+}
+
+Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
+  std::vector<double> times;
+  auto solve = [&](const formulation::Instance& instance) {
+    solvers::Solution solution = Solve(cav, instance);
+    times.push_back(solution.solve_time_ms);
+    return solution;
+  };
+  std::optional<solvers::Solution> chosen;
+  PlanKind kind = PlanKind::kNone;
+  if (s.instance.ego.lane == formulation::kOwnLane) {
+    const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_, cav_);
+    solvers::Solution stay = solve(problems.stay);
+    if (problems.pass) {
+      solvers::Solution pass = solve(*problems.pass);
+      if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
+        chosen = std::move(pass), kind = PlanKind::kPass;
+    }
+    if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
+  } else {
+    solvers::Solution committed = solve(CommittedProblem(s, settings_, cav_));
+    if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
+  }
+  solvers::Solution paper;
+  if (!chosen) {
+    paper = solve(s.instance);
+    if (Planned(paper)) chosen = std::move(paper), kind = PlanKind::kPaper;
+  }
+  Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, s.instance, std::move(paper));
+  d.candidate_solve_ms = std::move(times);
+  return d;
+}
+
+}  // namespace overtake::control

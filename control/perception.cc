@@ -1,0 +1,103 @@
+#include "control/perception.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace overtake::control {
+
+void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent) {
+  for (Track& t : known) {
+    auto it = opposite_intent.find(t.state.id);
+    if (it != opposite_intent.end()) t.state.opposite = it->second;
+  }
+}
+
+std::vector<int> DecisionOrder(const Scene& scene, double road_length) {
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(scene.size()); ++i)
+    if (scene[i].cav) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double sa = Frame{scene[a].dir, road_length}.S(scene[a].x);
+    const double sb = Frame{scene[b].dir, road_length}.S(scene[b].x);
+    return sa != sb ? sa > sb : scene[a].id < scene[b].id;
+  });
+  return order;
+}
+
+namespace {
+
+ChannelSettings MakeChannel(const CavSettings& s, double period) {
+  ChannelSettings c;
+  c.range = s.comm_range;
+  c.delay_periods = static_cast<int>(std::lround(s.v2v_delay / period));
+  c.loss = s.v2v_loss;
+  return c;
+}
+
+}  // namespace
+
+Perception::Perception(const CavSettings& settings, double road_length, double lane_width, double period,
+                       std::uint64_t seed)
+    : settings_(settings), road_length_(road_length), channel_(MakeChannel(settings, period), seed) {
+  sensor_.range = settings.sensor_range;
+  sensor_.lane_width = lane_width;
+  sensor_.half_width = settings.half_width;
+  sensor_.max_observed = settings.max_observed;
+  sensor_.adjacent_follower = settings.sense_adjacent_follower;
+}
+
+void Perception::Sense(double time, const Scene& scene) {
+  const int memory = settings_.memory;
+  if (settings_.mode == Mode::kGlobal) {
+    for (const VehicleState& v : scene) global_.Observe(time, v, memory);
+    global_.Expire(time, 0.0);
+    return;
+  }
+  std::vector<Message> messages;
+  for (const VehicleState& cav : scene) {
+    if (!cav.cav) continue;
+    TrackStore& store = stores_[cav.id];
+    for (int i : ObservedSet(cav, scene, sensor_, road_length_)) store.Observe(time, scene[i], memory);
+    store.Expire(time, settings_.track_timeout);
+    coverage_[cav.id] = SensorCoverage(cav, scene, sensor_, road_length_, time);
+    if (settings_.mode == Mode::kCooperative) {
+      Message m;
+      m.sender = cav.id;
+      m.time = time;
+      m.sender_x = cav.x;
+      m.tracks = store.ObservedAt(time);
+      // The sender knows its own state exactly; its memory is its own speed history.
+      self_.Observe(time, cav, memory);
+      m.tracks.push_back(self_.tracks().at(cav.id));
+      m.coverage = coverage_[cav.id];
+      messages.push_back(std::move(m));
+    }
+  }
+  if (settings_.mode == Mode::kCooperative) {
+    self_.Expire(time, 0.0);
+    channel_.Broadcast(std::move(messages));
+  }
+}
+
+Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
+  Knowledge k;
+  if (settings_.mode == Mode::kGlobal) {
+    for (const auto& [id, t] : global_.tracks())
+      if (id != cav.id) k.tracks.push_back(t);
+    // Everything on the road is known; what enters at the road end is not, yet.
+    k.oncoming_sight = road_length_ - Frame{cav.dir, road_length_}.S(cav.x);
+    return k;
+  }
+  // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.
+  std::vector<Track> own;
+  for (const auto& [id, t] : stores_[cav.id].tracks()) own.push_back(t);
+  std::vector<Coverage> covers = coverage_[cav.id];
+  std::vector<Message> received;
+  if (settings_.mode == Mode::kCooperative) received = channel_.Deliver(cav.id, cav.x);
+  for (const Message& m : received) covers.insert(covers.end(), m.coverage.begin(), m.coverage.end());
+  k.tracks = MergeKnown(cav.id, own, received, time);
+  k.oncoming_sight = OncomingSight(cav, covers, road_length_, time, settings_.unseen_speed);
+  return k;
+}
+
+}  // namespace overtake::control

@@ -1,0 +1,69 @@
+// What each CAV knows at a controller period, by mode:
+//   single:      O_i(k), its own sensors (occlusion model) only;
+//   cooperative: O_i(k) ∪ C_i(k), plus the tracks of CAVs within communication range;
+//   global:      every vehicle on the road, no occlusion (the paper's upper reference).
+// Every CAV keeps its own velocity memory per tracked vehicle (TrackStore).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "control/scene.h"
+#include "control/sensing.h"
+#include "control/settings.h"
+#include "control/tracks.h"
+#include "control/v2v.h"
+
+namespace overtake::control {
+
+// Lane-change intent (a turn signal, seen by whoever sees the vehicle): CAVs decide one after
+// another within a period, most advanced first, and a CAV that already commanded a lane change
+// in this period is known in its new lane to the CAVs deciding after it. Without it, two CAVs
+// that decide at the same instant both switch lanes and meet again (docs/decisions/sim.md).
+void ApplyIntents(std::vector<Track>& known, const std::map<std::string, bool>& opposite_intent);
+
+// Order in which the CAVs of `scene` decide: by position along their own direction of
+// travel, most advanced first (ties by id). Returns indices into `scene`.
+std::vector<int> DecisionOrder(const Scene& scene, double road_length);
+
+class Perception {
+ public:
+  // `road_length` and `lane_width` are the road's (m), `period` the controller period Ts (s):
+  // a V2V delay is counted in whole periods.
+  Perception(const CavSettings& settings, double road_length, double lane_width, double period, std::uint64_t seed);
+  // Senses at `time`: each CAV updates its tracks from its observed set (global mode: one
+  // store of every vehicle); in cooperative mode each CAV then broadcasts its state and tracks.
+  void Sense(double time, const Scene& scene);
+  // What `cav` knows at `time` (the time of the last Sense): the known vehicles aged to
+  // `time`, and its sight distance in the oncoming lane (coverage.h) from its own sensors
+  // and, in cooperative mode, the covers of the messages it received (global: the whole road,
+  // up to its end, where unseen vehicles enter).
+  struct Knowledge {
+    std::vector<Track> tracks;
+    double oncoming_sight = kUnlimitedSight;
+  };
+  Knowledge Know(const VehicleState& cav, double time);
+  std::vector<Track> Known(const VehicleState& cav, double time) { return Know(cav, time).tracks; }
+  void Forget(const std::string& cav) {
+    stores_.erase(cav);
+    coverage_.erase(cav);
+  }
+  const TrackStore* Store(const std::string& cav) const {
+    auto it = stores_.find(cav);
+    return it == stores_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  CavSettings settings_;
+  double road_length_;
+  SensorSettings sensor_;
+  Channel channel_;
+  std::map<std::string, TrackStore> stores_;
+  std::map<std::string, std::vector<Coverage>> coverage_;  // each CAV's own covers at the last Sense
+  TrackStore global_;  // global mode: every vehicle
+  TrackStore self_;    // cooperative mode: each CAV's own state and speed memory, sent with its tracks
+};
+
+}  // namespace overtake::control

@@ -1,0 +1,27 @@
+// What the controller knows of one CAV at one period: its measured state, the vehicles
+// selected around it (their current tracks) and the MI-MPC instance built from them.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "control/scene.h"
+#include "control/selection.h"
+#include "formulation/instance.h"
+
+namespace overtake::control {
+
+struct Situation {
+  VehicleState ego;
+  Frame frame;
+  std::vector<Selected> selected;  // in the order of instance.vehicles (the first selected.size() of them)
+  formulation::Instance instance;
+  // How far ahead the oncoming lane is known to be free of unseen vehicles (coverage.h), m.
+  double oncoming_sight = std::numeric_limits<double>::infinity();
+};
+
+// The nearest vehicle ahead of the ego in its own lane that travels in its direction (the one
+// an overtake passes first), or nullptr.
+const Selected* OwnLaneLeader(const Situation& situation);
+
+}  // namespace overtake::control

@@ -1,0 +1,52 @@
+// The config names of the controller's choice settings (config/choice.h). They live on the
+// floor that reads configs; control/ itself knows only the enums.
+#pragma once
+
+#include <array>
+
+#include "config/choice.h"
+#include "control/controller.h"
+#include "control/settings.h"
+
+namespace overtake::config {
+
+template <>
+struct ChoiceNames<control::Mode> {
+  static constexpr std::array<ChoiceOption<control::Mode>, 5> options{{
+      {control::Mode::kSingle, "single", "MI-MPC on own sensors only (occlusion model)"},
+      {control::Mode::kCooperative, "cooperative", "MI-MPC on own sensors and the tracks of CAVs within V2V range"},
+      {control::Mode::kGlobal, "global", "MI-MPC on every vehicle of the road, no occlusion"},
+      {control::Mode::kSumoLc2013, "sumo-lc2013", "baseline: SUMO vehicles overtaking with LC2013's opposite-lane logic"},
+      {control::Mode::kNoOvertake, "no-overtake", "baseline: SUMO vehicles (Krauss) that stay in their lane"},
+  }};
+};
+
+template <>
+struct ChoiceNames<control::FallbackKind> {
+  static constexpr std::array<ChoiceOption<control::FallbackKind>, 3> options{{
+      {control::FallbackKind::kNone, "none", "the backend's plan was applied"},
+      {control::FallbackKind::kRelaxed, "relaxed", "re-solve with the margins scaled down"},
+      {control::FallbackKind::kBrake, "brake", "the braking rule"},
+  }};
+};
+
+template <>
+struct ChoiceNames<control::PlanKind> {
+  static constexpr std::array<ChoiceOption<control::PlanKind>, 5> options{{
+      {control::PlanKind::kNone, "fallback", "no plan: a fallback decided"},
+      {control::PlanKind::kPaper, "paper", "the paper's instance"},
+      {control::PlanKind::kStay, "stay", "the stay problem (oncoming lane closed, own lane always feasible)"},
+      {control::PlanKind::kPass, "pass", "the pass problem (back in the own lane, ahead of the leader, by H)"},
+      {control::PlanKind::kCommitted, "committed", "in the oncoming lane: back in the own lane by H"},
+  }};
+};
+
+template <>
+struct ChoiceNames<control::Profile> {
+  static constexpr std::array<ChoiceOption<control::Profile>, 2> options{{
+      {control::Profile::kSafe, "safe", "stay and pass problems with commitment, and the safety shield"},
+      {control::Profile::kPaper, "paper", "the paper's controller: one MI-MPC solve, relaxed and braking fallbacks"},
+  }};
+};
+
+}  // namespace overtake::config
