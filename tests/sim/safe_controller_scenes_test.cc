@@ -404,7 +404,8 @@ TEST(SafeControllerScenes, PullOutAfterAnOncomingHdvIsNotAborted) {
 // hard brakes, and 1 standoff, a controller bug: cav.ab.10 pulls out at 483.5 s 110 m before
 // the road end with the oncoming lane empty, an HDV enters the road at its end 0.4 s later,
 // and the CAV stands 2.3 s in the oncoming lane facing it (487.0-489.2 s) before a fallback
-// returns it (the road end is a source of oncoming vehicles that nobody can see).
+// returns it (the road end is a source of oncoming vehicles that nobody can see). Fixed in
+// eb60011: the sight distance ends at the road end (control/coverage.h); since then 0 standoffs.
 // The paper's profile on the same run: 0 collisions but 45 standoffs and 7 CAV-caused hard
 // brakes (204 attempts, 93 short aborts, 1338 fallbacks): the standoff and hard-brake
 // assertions fail.
@@ -426,6 +427,24 @@ TEST(SafeControllerScenes, PaperConfigAtFlow12HasNoCollisionsStandoffsOrCausedHa
       failed += e.at("cav") + " " + e.at("start_s") + "-" + e.at("end_s") + " s: " + e.at("outcome") +
                 ", ended by " + e.at("ended_by") + ", standoffs " + e.at("standoffs") + "\n";
   EXPECT_EQ(m["standoffs"], 0) << failed;
+}
+
+// The baselines: CAVs driven by SUMO, no MI-MPC. sumo-lc2013 overtakes with LC2013's
+// opposite-lane logic; no-overtake never leaves its lane. Measured on demo.toml (180 s):
+// sumo-lc2013 makes attempts and no solve; switching either mode's lcOpposite (sim/sumo_world.cc)
+// fails the attempt assertions.
+TEST(Baselines, SumoLc2013OvertakesAndNoOvertakeStaysInLane) {
+  const nlohmann::json lc = Simulate("baseline_lc2013", {"cav.mode=\"sumo-lc2013\""});
+  ASSERT_FALSE(lc.empty());
+  EXPECT_EQ(lc["mode"], "sumo-lc2013");
+  EXPECT_EQ(lc["solves"], 0);
+  EXPECT_GT(lc["attempts"].get<int>(), 0);
+  const nlohmann::json stay = Simulate("baseline_no_overtake", {"cav.mode=\"no-overtake\""});
+  ASSERT_FALSE(stay.empty());
+  EXPECT_EQ(stay["solves"], 0);
+  EXPECT_EQ(stay["attempts"], 0);
+  EXPECT_EQ(stay["time_in_oncoming_s"], 0.0);
+  EXPECT_EQ(stay["cav_collisions"], 0);
 }
 
 }  // namespace
