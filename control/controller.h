@@ -56,7 +56,7 @@ formulation::Plan ShiftPlan(const formulation::Plan& plan);
 
 class Controller {
  public:
-  // `cav`: the CAV's length and the speed of unseen vehicles (safe profile).
+  // `cav`: the speed of unseen vehicles (safe profile's sight distance, candidate_problems.h).
   Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings, CavSettings cav = {});
 
   // The decision of settings.profile: kPaper solves the paper's instance (as Decide below);
