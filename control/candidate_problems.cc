@@ -20,7 +20,7 @@ void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::I
 void InflateOncoming(const Situation& s, double accel, formulation::Instance& instance) {
   for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
     const Selected& c = s.selected[p];
-    if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
+    if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir || c.planned) continue;
     formulation::Vehicle& v = instance.vehicles[p];
     for (int j = 1; j <= instance.horizon; ++j) {
       const double t = instance.dt * j;
@@ -33,9 +33,11 @@ void InflateOncoming(const Situation& s, double accel, formulation::Instance& in
 void KeepHeadOnTime(double time, formulation::Instance& instance) {
   for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
     formulation::Vehicle& v = instance.vehicles[p];
-    // Oncoming: in the oncoming lane, ahead, and coming closer over the horizon.
-    const bool oncoming = v.lane == formulation::kOncomingLane && v.s.front() >= instance.ego.s &&
-                          v.s.back() < v.s.front() && v.length < kWallLength;
+    // Oncoming: in the oncoming lane, ahead, and coming closer over the horizon (over the
+    // steps it stands in the lane: a planned vehicle may enter or leave it).
+    const int first = FirstPresentStep(instance, v), last = LastPresentStep(instance, v);
+    const bool oncoming = v.lane == formulation::kOncomingLane && first <= last && v.s[first] >= instance.ego.s &&
+                          v.s[last] < v.s[first] && v.length < kWallLength;
     if (!oncoming && v.id != kUnseenId) continue;
     v.length += time * (*std::max_element(v.v.begin(), v.v.end()) + instance.limits.v_max);
   }
@@ -43,7 +45,18 @@ void KeepHeadOnTime(double time, formulation::Instance& instance) {
 
 bool OvertakerComing(const Situation& s) {
   for (const Selected& c : s.selected)
-    if (c.lane == formulation::kOwnLane && c.track.state.dir != s.ego.dir && c.z >= 0) return true;
+    if (c.lane == formulation::kOwnLane && c.track.state.dir != s.ego.dir && c.z >= 0 && !c.planned) return true;
+  const formulation::Instance& in = s.instance;
+  const double reach = in.limits.v_max * in.dt * in.horizon;
+  for (const auto& [id, plan] : s.plans) {
+    if (plan.dir == s.ego.dir || !FitsInstance(plan, in.horizon, in.dt)) continue;
+    if (!HasRightOfWay(plan, s.own_claim, s.ego.id)) continue;
+    for (int j = 0; j <= in.horizon; ++j) {
+      // Frame::Reference of an opposite-direction body: S(x) + its length.
+      const double z = s.frame.S(plan.x[j]) + plan.length - in.ego.s;
+      if (PresentIn(plan, s.frame, formulation::kOwnLane, j) && z >= 0 && z <= reach) return true;
+    }
+  }
   return false;
 }
 

@@ -12,8 +12,9 @@
 //     no pass problem while an opposite-direction vehicle is ahead in the own lane (one
 //     overtaking towards the ego): it yields, so that two CAVs never pass towards each other
 //     (each predicts the other to stay in its oncoming lane, and the first one out is left
-//     with no own-lane gap to return to: a head-on standoff, measured at flow 4);
-//     the pass problem also with every known oncoming vehicle predicted to close in faster,
+//     with no own-lane gap to return to: a head-on standoff, measured at flow 4); with shared
+//     plans, also while an opposite-direction CAV with right of way plans to come (OvertakerComing);
+//     the pass problem also with every known oncoming vehicle (not predicted by a plan) predicted to close in faster,
 //     ŝq(j) -= a (Ts j)²/2, v̂q(j) += a Ts j (a = pass_oncoming_accel): a pass is started
 //     only with room for the prediction errors that accumulate while it runs, so that the
 //     committed problem of the next periods stays feasible (decisive, not chattering);
@@ -51,7 +52,8 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSetti
 formulation::Instance CommittedProblem(const Situation& situation, const ControlSettings& settings,
                                        const CavSettings& cav);
 
-// The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²).
+// The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²);
+// not those predicted by their shared plan (their sender plans around the ego's plan).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
 
 // Head-on time: every oncoming vehicle of `instance` (in the oncoming lane, ahead of the ego
@@ -63,7 +65,12 @@ void InflateOncoming(const Situation& situation, double accel, formulation::Inst
 // reads "already passed" (a head-on collision in the first step, measured at flow 8).
 void KeepHeadOnTime(double time, formulation::Instance& instance);
 
-// True when an opposite-direction vehicle is ahead of the ego in its own lane.
+// True when an opposite-direction vehicle is ahead of the ego in its own lane: one whose
+// plan is not shared, now; or (v2v.share_plans, right of way) an opposite-direction CAV
+// whose plan has right of way over the ego's (HasRightOfWay) and drives in the ego's own lane
+// ahead of it, within the ego's reach v̄ Ts H, at some step of the horizon. A same-direction
+// CAV's plan never makes the ego yield: its pass problem holds that plan (a platoon overtake
+// goes where the gaps allow).
 bool OvertakerComing(const Situation& situation);
 
 // Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is

@@ -42,6 +42,21 @@ Decision FallbackDecision(const formulation::Instance& in, const ControlSettings
   return d;
 }
 
+SharedPlan PlanToShare(const VehicleState& cav, const Decision& d, double dt, double time) {
+  const formulation::Plan& plan = d.solution.plan;
+  if (d.plan == PlanKind::kNone || d.fallback != FallbackKind::kNone || d.shield.change_vetoed || plan.u.empty()) {
+    SharedPlan retraction;
+    retraction.sender = cav.id;
+    retraction.time = time;
+    retraction.dt = dt;
+    retraction.dir = cav.dir;
+    return retraction;
+  }
+  std::vector<double> u = plan.u;
+  u.front() = d.target_speed;
+  return EncodePlan(cav, u, plan.lane, dt, time);
+}
+
 formulation::Plan ShiftPlan(const formulation::Plan& plan) {
   formulation::Plan out = plan;
   if (plan.u.size() >= 2) {

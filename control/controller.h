@@ -51,6 +51,12 @@ struct Decision {
 //   g = fallback_return_gap; else stay and brake.
 Decision FallbackDecision(const formulation::Instance& instance, const ControlSettings& settings);
 
+// What a CAV broadcasts for `decision` made at `time` (v2v.share_plans, shared_plans.h): the
+// applied plan, its u(1) the target speed the shield left (a speed cap lowers it); a
+// retraction when no backend plan was applied as planned (a fallback, or a lane change the
+// shield vetoed), so that its receivers predict it by regression.
+SharedPlan PlanToShare(const VehicleState& cav, const Decision& decision, double dt, double time);
+
 // The previous plan shifted by one period: u(2..H), u(H) repeated; the same for lanes.
 formulation::Plan ShiftPlan(const formulation::Plan& plan);
 

@@ -22,7 +22,7 @@ bool OncomingLaneBlockedByHaltedLeader(const formulation::Instance& in, const st
 }
 
 formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame, const std::vector<Selected>& selected,
-                                    const ControlSettings& k, int accel_horizon) {
+                                    const ControlSettings& k, int accel_horizon, const PlanMap* plans) {
   formulation::Instance in;
   in.horizon = k.horizon;
   in.dt = k.period;
@@ -33,7 +33,16 @@ formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame,
   in.ego.v = std::max(0.0, ego.speed);
   in.ego.lane = frame.Lane(ego);
   in.ego.length = ego.length;
+  std::vector<formulation::Vehicle> other_lane;  // planned vehicles' second lane
   for (const Selected& c : selected) {
+    if (c.planned && plans) {
+      const SharedPlan& plan = plans->at(c.track.state.id);
+      if (auto v = PlannedVehicle(plan, frame, c.lane, in)) {
+        in.vehicles.push_back(std::move(*v));
+        if (auto w = PlannedVehicle(plan, frame, 1 - c.lane, in)) other_lane.push_back(std::move(*w));
+        continue;
+      }
+    }
     formulation::Vehicle v;
     v.id = c.track.state.id;
     v.lane = c.lane;
@@ -47,6 +56,7 @@ formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame,
     v.s = PredictPositions(c.s0, c.track.state.dir == ego.dir ? 1.0 : -1.0, v.v, k.period);
     in.vehicles.push_back(std::move(v));
   }
+  for (formulation::Vehicle& w : other_lane) in.vehicles.push_back(std::move(w));
   if (k.halted_leader_block && OncomingLaneBlockedByHaltedLeader(in, selected, ego.dir)) {
     double leader_s = in.ego.s;
     for (const Selected& c : selected)

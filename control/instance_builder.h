@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "formulation/instance.h"
+#include "control/plan_prediction.h"
 #include "control/scene.h"
 #include "control/selection.h"
 #include "control/settings.h"
@@ -33,7 +34,11 @@ bool OncomingLaneBlockedByHaltedLeader(const formulation::Instance& instance, co
 // the oncoming lane from 50 m behind the ego to 1000 m past that leader: the actuator
 // (SUMO) cannot leave the lane behind a halted leader, so the MPC must not plan it
 // (docs/decisions/sim.md, "Refused lane changes").
+// With `plans` (v2v.share_plans), a selected vehicle marked `planned` is predicted by its plan
+// in its lane (PlannedVehicle), and when the plan also visits the other lane, a second vehicle
+// for it there follows the selected ones (plan_prediction.h); the cautious-leader rule is for
+// regressed leaders only.
 formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame, const std::vector<Selected>& selected,
-                                    const ControlSettings& control, int accel_horizon);
+                                    const ControlSettings& control, int accel_horizon, const PlanMap* plans = nullptr);
 
 }  // namespace overtake::control

@@ -38,7 +38,10 @@ ChannelSettings MakeChannel(const CavSettings& s, double period) {
 
 Perception::Perception(const CavSettings& settings, double road_length, double lane_width, double period,
                        std::uint64_t seed)
-    : settings_(settings), road_length_(road_length), channel_(MakeChannel(settings, period), seed) {
+    : settings_(settings),
+      road_length_(road_length),
+      channel_(MakeChannel(settings, period), seed),
+      plans_(MakeChannel(settings, period), period, seed ^ 0xA5A5A5A5A5A5A5A5ULL) {
   sensor_.range = settings.sensor_range;
   sensor_.lane_width = lane_width;
   sensor_.half_width = settings.half_width;
@@ -81,6 +84,10 @@ void Perception::Sense(double time, const Scene& scene) {
 
 Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
   Knowledge k;
+  if (settings_.SharesPlans()) {
+    k.plans = plans_.Deliver(cav.id, cav.x, time, settings_.plan_max_age);
+    k.own_claim = plans_.ClaimOf(cav.id);
+  }
   if (settings_.mode == Mode::kGlobal) {
     for (const auto& [id, t] : global_.tracks())
       if (id != cav.id) k.tracks.push_back(t);

@@ -12,6 +12,7 @@
 
 #include "control/scene.h"
 #include "control/sensing.h"
+#include "control/shared_plans.h"
 #include "control/settings.h"
 #include "control/tracks.h"
 #include "control/v2v.h"
@@ -40,15 +41,24 @@ class Perception {
   // `time`, and its sight distance in the oncoming lane (coverage.h) from its own sensors
   // and, in cooperative mode, the covers of the messages it received (global: the whole road,
   // up to its end, where unseen vehicles enter).
+  // With plan sharing (CavSettings::SharesPlans), also the usable plans received, by sender,
+  // shifted to `time`, and the right-of-way claim of the CAV's own last plan.
   struct Knowledge {
     std::vector<Track> tracks;
     double oncoming_sight = kUnlimitedSight;
+    std::map<std::string, SharedPlan> plans;
+    double own_claim = kNoClaim;
   };
   Knowledge Know(const VehicleState& cav, double time);
   std::vector<Track> Known(const VehicleState& cav, double time) { return Know(cav, time).tracks; }
+  // Broadcasts the plan `cav` applies (a retraction when it applies none); no-op without plan sharing.
+  void SharePlan(SharedPlan plan) {
+    if (settings_.SharesPlans()) plans_.Post(std::move(plan));
+  }
   void Forget(const std::string& cav) {
     stores_.erase(cav);
     coverage_.erase(cav);
+    plans_.Forget(cav);
   }
   const TrackStore* Store(const std::string& cav) const {
     auto it = stores_.find(cav);
@@ -60,6 +70,7 @@ class Perception {
   double road_length_;
   SensorSettings sensor_;
   Channel channel_;
+  PlanChannel plans_;  // its own random stream: sharing plans leaves the track losses as they were
   std::map<std::string, TrackStore> stores_;
   std::map<std::string, std::vector<Coverage>> coverage_;  // each CAV's own covers at the last Sense
   TrackStore global_;  // global mode: every vehicle

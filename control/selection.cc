@@ -8,7 +8,7 @@ std::vector<Selected> SelectVehicles(const Frame& frame, double ego_s, const std
                                      const SelectionLimits& limits) {
   std::vector<Selected> leaders[2], followers[2];
   for (const Track& t : known) {
-    Selected c{t, frame.Lane(t.state), frame.Reference(t.state), 0.0};
+    Selected c{t, frame.Lane(t.state), frame.Reference(t.state), 0.0, false};
     c.z = c.s0 - ego_s;
     (c.z >= 0 ? leaders : followers)[c.lane].push_back(c);
   }

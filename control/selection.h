@@ -13,6 +13,7 @@ struct Selected {
   int lane = 0;     // in the ego's frame: 0 original lane (its direction), 1 oncoming lane
   double s0 = 0.0;  // Frame::Reference of the vehicle, m
   double z = 0.0;   // s0 - s_ego, m
+  bool planned = false;  // predicted by its shared plan (plan_prediction.h), not by regression
 };
 
 struct SelectionLimits {

@@ -34,6 +34,15 @@ struct CavSettings {
   double length = 5.0;               // CAV length, m
   double track_timeout = 2.0;        // an occluded track is kept (dead reckoning) this long, s
   double unseen_speed = 20.0;        // speed assumed for a vehicle nobody sees (safe profile: sight distance), m/s
+  // Plan sharing (v2v.*, beyond the paper; shared_plans.h): in cooperative and global mode
+  // each CAV also broadcasts its plan, over the same links as its tracks (comm_range,
+  // v2v_delay, v2v_loss); a received plan replaces the regression prediction of its sender
+  // while it is at most plan_max_age old. Single mode has no V2V: no plans.
+  bool share_plans = false;
+  double plan_max_age = 1.0;         // s (two periods at Ts = 0.5)
+
+  // True when plans are shared in this mode.
+  bool SharesPlans() const { return share_plans && (mode == Mode::kCooperative || mode == Mode::kGlobal); }
 
   // Names the first bad field ("cav.<field>: ...") in `why`.
   bool IsValid(std::string* why) const;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "control/plan_prediction.h"
 #include "control/scene.h"
 #include "control/selection.h"
 #include "formulation/instance.h"
@@ -18,6 +19,10 @@ struct Situation {
   formulation::Instance instance;
   // How far ahead the oncoming lane is known to be free of unseen vehicles (coverage.h), m.
   double oncoming_sight = std::numeric_limits<double>::infinity();
+  // v2v.share_plans: the plans received (shifted to now) and the right-of-way claim of the
+  // ego's own last plan (plan_prediction.h, HasRightOfWay).
+  PlanMap plans;
+  double own_claim = kNoClaim;
 };
 
 // The nearest vehicle ahead of the ego in its own lane that travels in its direction (the one

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/virtual_obstacles.h"
+
 namespace overtake::control {
 
 formulation::Plan StayAndBrakePlan(const formulation::Instance& in, double decel) {
@@ -21,8 +23,12 @@ int ShrinkOwnLaneMargins(formulation::Instance& in, const formulation::Plan& pla
   for (int p = 0; p < static_cast<int>(in.vehicles.size()); ++p) {
     formulation::Vehicle& veh = in.vehicles[p];
     if (veh.lane != formulation::kOwnLane) continue;
-    const bool ahead = veh.s[0] >= in.ego.s;
+    // Ahead or behind where it first stands in the lane (a planned vehicle may enter it later).
+    const int first = FirstPresentStep(in, veh);
+    if (first > in.horizon) continue;
+    const bool ahead = veh.s[first] >= s[first];
     for (int j = 1; j <= in.horizon; ++j) {
+      if (IsInert(in, veh.s[j])) continue;
       const double clearance = in.Clearance(p, j) + kSlack;
       if (ahead && veh.s[j] - s[j] < clearance) {
         veh.s[j] = s[j] + clearance;

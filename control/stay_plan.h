@@ -18,7 +18,8 @@ formulation::Plan StayAndBrakePlan(const formulation::Instance& instance, double
 // Moves the own-lane vehicles' predictions so that `plan` (all in the own lane) keeps their
 // rows (C3): for a vehicle ahead (ŝp(0) >= s0) at the steps where ŝp(j) - s(j) < Lp + mp(j),
 // ŝp(j) = s(j) + Lp + mp(j); for a vehicle behind, ŝp(j) = s(j) - Lp - mp(j) where
-// s(j) - ŝp(j) < Lp + mp(j). Returns the number of rows moved (0: the paper's margins hold).
+// s(j) - ŝp(j) < Lp + mp(j). Ahead or behind (of s(j)) is read at the first step j the vehicle is not inert
+// (a planned vehicle that enters the lane later, plan_prediction.h); inert steps stay. Returns the number of rows moved (0: the paper's margins hold).
 int ShrinkOwnLaneMargins(formulation::Instance& instance, const formulation::Plan& plan);
 
 }  // namespace overtake::control

@@ -9,12 +9,24 @@ formulation::Vehicle InertWall(const formulation::Instance& in, int lane, const 
   w.id = id;
   w.lane = lane;
   w.length = kWallLength;
-  w.s.assign(in.horizon + 1, in.ego.s + 3 * kWallLength);
+  w.s.assign(in.horizon + 1, InertPosition(in));
   w.v.assign(in.horizon + 1, 0.0);
   return w;
 }
 
 }  // namespace
+
+int FirstPresentStep(const formulation::Instance& in, const formulation::Vehicle& v) {
+  int j = 0;
+  while (j <= in.horizon && IsInert(in, v.s[j])) ++j;
+  return j;
+}
+
+int LastPresentStep(const formulation::Instance& in, const formulation::Vehicle& v) {
+  int j = in.horizon;
+  while (j >= 0 && IsInert(in, v.s[j])) --j;
+  return j;
+}
 
 void CloseOncomingLane(formulation::Instance& in, int first, int last, const std::string& id) {
   formulation::Vehicle w = InertWall(in, formulation::kOncomingLane, id);

@@ -14,6 +14,17 @@ namespace overtake::control {
 
 inline constexpr double kWallLength = 10000.0;
 
+// Where a body stands at the steps it has no effect: 3 W ahead of the ego.
+inline double InertPosition(const formulation::Instance& instance) { return instance.ego.s + 3 * kWallLength; }
+// True when a body at `s` stands inert (more than 2 W from the ego: out of reach in a horizon).
+inline bool IsInert(const formulation::Instance& instance, double s) {
+  return s - instance.ego.s > 2 * kWallLength || instance.ego.s - s > 2 * kWallLength;
+}
+// The first step at which `vehicle` is not inert (H + 1 when it never is).
+int FirstPresentStep(const formulation::Instance& instance, const formulation::Vehicle& vehicle);
+// The last such step (-1 when it never is).
+int LastPresentStep(const formulation::Instance& instance, const formulation::Vehicle& vehicle);
+
 // D(j) = 0 for first <= j <= last: an oncoming-lane body centred on the ego's position.
 void CloseOncomingLane(formulation::Instance& instance, int first, int last, const std::string& id);
 

@@ -55,6 +55,7 @@ void ClosedLoop::ControlPeriod(double time) {
     const control::VehicleState& cav = scene_[index];
     const control::Situation situation = Predict(cav, time);
     const control::Decision decision = controller_.Decide(cav.id, situation);
+    perception_.SharePlan(control::PlanToShare(cav, decision, settings_.control.period, time));
     metrics_.OnDecision(backend_name_, decision, metrics_.Measuring(time));
     outputs_.Solve(time, cav, backend_name_, situation.instance, decision);
     Actuate(cav, decision);
@@ -69,7 +70,12 @@ control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double 
   control::ApplyIntents(known.tracks, intents_);
   s.oncoming_sight = known.oncoming_sight;
   s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks, settings_.control.selection);
-  s.instance = control::BuildInstance(cav, s.frame, s.selected, settings_.control, settings_.cav.accel_horizon);
+  control::MarkPlanned(s.selected, known.plans, s.frame, settings_.control.horizon, settings_.control.period);
+  s.plans = std::move(known.plans);
+  s.own_claim = known.own_claim;
+  s.instance = control::BuildInstance(cav, s.frame, s.selected, settings_.control, settings_.cav.accel_horizon,
+                                      &s.plans);
+  metrics_.OnPrediction(s.selected, metrics_.Measuring(time));
   return s;
 }
 

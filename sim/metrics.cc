@@ -66,6 +66,14 @@ void Metrics::OnDecision(const std::string& backend, const control::Decision& d,
   }
 }
 
+void Metrics::OnPrediction(const std::vector<control::Selected>& selected, bool measured) {
+  if (!measured) return;
+  for (const control::Selected& c : selected) {
+    if (!c.track.state.cav) continue;
+    ++(c.planned ? cav_predictions_by_plan_ : cav_predictions_by_regression_);
+  }
+}
+
 nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const CollisionLog& collisions) const {
   nlohmann::json j;
   const double measured = std::max(0.0, duration_ - warmup_);
@@ -136,6 +144,8 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
     j["shield_speed_caps"] = speed_caps_;
     j["shield_changes_vetoed"] = changes_vetoed_;
   }
+  // How the selected CAVs were predicted (measured window): by their shared plan (v2v.share_plans) or by regression.
+  j["cav_predictions"] = {{"plan", cav_predictions_by_plan_}, {"regression", cav_predictions_by_regression_}};
   return j;
 }
 

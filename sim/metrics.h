@@ -37,6 +37,8 @@ class Metrics {
   // One controller decision: its solve times (the applied solve, the further candidate
   // solves and the fallback's re-solve), who decided, which problem, what the shield changed.
   void OnDecision(const std::string& backend, const control::Decision& decision, bool measured);
+  // The vehicles selected for one decision: how its CAVs were predicted (shared plan or regression).
+  void OnPrediction(const std::vector<control::Selected>& selected, bool measured);
 
   // metrics.json: attempts (started in the measured window), success ratio, collisions
   // (whole run), speeds, throughput, teleports and fallbacks (whole run).
@@ -54,6 +56,7 @@ class Metrics {
   std::map<control::FallbackKind, int> fallback_kinds_;
   std::map<control::PlanKind, long> plan_kinds_;
   long speed_caps_ = 0, changes_vetoed_ = 0;
+  long cav_predictions_by_plan_ = 0, cav_predictions_by_regression_ = 0;  // measured window
   std::vector<double> period_ms_;  // every solve of a period together
   std::map<std::string, std::vector<double>> solve_ms_;
 };

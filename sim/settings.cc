@@ -73,6 +73,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
   v.unseen_speed = c.Number("cav.unseen_speed", v.unseen_speed);
+  v.share_plans = c.Boolean("v2v.share_plans", v.share_plans);
+  v.plan_max_age = c.Number("v2v.plan_max_age", v.plan_max_age);
 
   control::ControlSettings& k = s.control;
   k.profile = config::ReadChoice(c, "control.profile", k.profile);

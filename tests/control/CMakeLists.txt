@@ -4,3 +4,4 @@ overtake_add_test(control_perception_test SOURCES perception_test.cc LIBS overta
 overtake_add_test(control_controller_test SOURCES controller_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
 overtake_add_test(control_candidate_problems_test SOURCES candidate_problems_test.cc
                   LIBS overtake::control overtake::solvers overtake::test_support LABELS unit TIMEOUT 120)
+overtake_add_test(control_shared_plans_test SOURCES shared_plans_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
