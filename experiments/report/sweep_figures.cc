@@ -40,15 +40,41 @@ constexpr LineMetric kLineMetrics[] = {
     {"attempts_per_cav", "Overtakes attempted per CAV", false},
 };
 
-// The paper's names of the information modes.
+// Keys whose values name a series on their own: the information mode (the paper's names)
+// and plan sharing ("+ plans", nothing when off), so that a mode x share_plans grid reads
+// "cooperative (V2V) + plans".
+bool NamesItself(const std::string& key) { return key == "cav.mode" || key == "v2v.share_plans"; }
+
 std::string SeriesValueName(const std::string& key, const std::string& value) {
   if (key == "cav.mode") {
     if (value == "single") return "single agent (own sensors)";
     if (value == "cooperative") return "cooperative (V2V)";
     if (value == "global") return "global info";
   }
+  if (key == "v2v.share_plans") return value == "true" ? "+ plans" : "";
   return value;
 }
+
+}  // namespace
+
+std::string SeriesTitle(const std::vector<Assignment>& values, std::size_t x, const std::vector<std::string>& labels) {
+  bool self_named = true;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    if (k != x) self_named = self_named && NamesItself(values[k].key);
+  std::string title;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (k == x) continue;
+    const std::string shown = SeriesValueName(values[k].key, DisplayText(values[k].value));
+    if (self_named) {
+      if (!shown.empty()) title += (title.empty() ? "" : " ") + shown;
+    } else {
+      title += (title.empty() ? "" : ", ") + (values.size() == 2 ? shown : labels[k] + "=" + shown);
+    }
+  }
+  return title;
+}
+
+namespace {
 
 // One line of a figure: the groups sharing every grid value but the x axis, by x.
 struct Series {
@@ -63,14 +89,9 @@ std::vector<Series> SplitSeries(const SeedAggregate& aggregate, std::size_t x) {
   std::vector<Series> series;
   for (const SeedGroup& g : aggregate.groups) {
     std::vector<std::string> others;
-    std::string title;
-    for (std::size_t k = 0; k < g.values.size(); ++k) {
-      if (k == x) continue;
-      others.push_back(g.values[k].value);
-      const std::string shown = SeriesValueName(g.values[k].key, DisplayText(g.values[k].value));
-      title += (title.empty() ? "" : ", ") +
-               (aggregate.axes.size() == 2 ? shown : aggregate.labels[k] + "=" + shown);
-    }
+    for (std::size_t k = 0; k < g.values.size(); ++k)
+      if (k != x) others.push_back(g.values[k].value);
+    const std::string title = SeriesTitle(g.values, x, aggregate.labels);
     auto [it, inserted] = index.emplace(others, series.size());
     if (inserted) series.push_back({title.empty() ? "all runs" : title, {}});
     series[it->second].points.emplace_back(std::strtod(g.values[x].value.c_str(), nullptr), &g);

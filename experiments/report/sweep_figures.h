@@ -25,6 +25,11 @@ struct Figure {
   std::string caption;  // one line for report.md
 };
 
+// The legend title of the series of grid values `values` over axis `x` (`labels`: the axes'
+// labels): the paper's mode names, "+ plans" for v2v.share_plans = true ("cooperative (V2V)
+// + plans"); other keys as label=value, unless the series has a single key.
+std::string SeriesTitle(const std::vector<Assignment>& values, std::size_t x, const std::vector<std::string>& labels);
+
 // Draws every figure the grid allows; a figure gnuplot could not draw is left out and its
 // reason appended to *problems.
 std::vector<Figure> DrawSweepFigures(const std::filesystem::path& report_dir, const SeedAggregate& aggregate,

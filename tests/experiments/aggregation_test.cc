@@ -8,6 +8,7 @@
 
 #include "experiments/report/run_metrics.h"
 #include "experiments/report/seed_aggregation.h"
+#include "experiments/report/sweep_figures.h"
 
 namespace overtake::experiments {
 namespace {
@@ -88,6 +89,21 @@ TEST(SeedAggregation, WithoutASeedAxisEachRowIsAGroup) {
   table.rows[0].point.values.pop_back();
   table.rows[1].point.values.pop_back();
   EXPECT_EQ(AggregateOverSeeds(table).groups.size(), 2u);
+}
+
+TEST(SeriesTitle, NamesModesAndPlanSharingLikeThePaper) {
+  const std::vector<std::string> labels = {"flow", "mode", "share_plans"};
+  auto title = [&](const std::string& mode, const std::string& plans) {
+    return SeriesTitle({{"traffic.flow", "2"}, {"cav.mode", "\"" + mode + "\""}, {"v2v.share_plans", plans}}, 0, labels);
+  };
+  EXPECT_EQ(title("cooperative", "true"), "cooperative (V2V) + plans");
+  EXPECT_EQ(title("cooperative", "false"), "cooperative (V2V)");
+  EXPECT_EQ(title("single", "false"), "single agent (own sensors)");
+  // One other key: its value alone; other keys: label=value.
+  EXPECT_EQ(SeriesTitle({{"traffic.flow", "2"}, {"cav.mode", "\"global\""}}, 0, {"flow", "mode"}), "global info");
+  EXPECT_EQ(SeriesTitle({{"traffic.flow", "2"}, {"cav.mode", "\"global\""}, {"cav.sensor_range", "100"}}, 0,
+                        {"flow", "mode", "sensor_range"}),
+            "mode=global info, sensor_range=100");
 }
 
 }  // namespace

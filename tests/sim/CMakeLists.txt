@@ -8,4 +8,6 @@ if(TARGET overtake_sim)
   # Hand-built scenes for the safe profile's mechanisms and a regression run (about 20 s).
   overtake_add_cli_test(sim_safe_controller_scenes_test SOURCES safe_controller_scenes_test.cc
                         LIBS overtake::control LABELS sumo TIMEOUT 180)
+  # Plan sharing: a follower braking on its leader's plan, two CAVs contending for one stretch (about 5 s).
+  overtake_add_cli_test(sim_plan_sharing_scenes_test SOURCES plan_sharing_scenes_test.cc LABELS sumo TIMEOUT 120)
 endif()

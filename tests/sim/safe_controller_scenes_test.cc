@@ -25,103 +25,12 @@
 #include <nlohmann/json.hpp>
 
 #include "control/safe_distance.h"
-#include "tests/support/temp_files.h"
+#include "tests/sim/scene_runs.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path TempRoot() { return overtake::test_support::ScratchFolder("overtake_safe_scenes"); }
-
-// Runs `overtake simulate` on `config` plus `sets` into TempRoot()/name; returns metrics.json
-// (empty on a failed run).
-nlohmann::json Simulate(const std::string& name, const std::vector<std::string>& sets,
-                        const std::string& config = "experiments/configs/demo.toml") {
-  const fs::path out = TempRoot() / name;
-  const fs::path err = TempRoot() / (name + ".stderr");
-  std::string cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR + "/" +
-                    config + "' --out '" + out.string() + "'";
-  for (const std::string& s : sets) cmd += " --set '" + s + "'";
-  cmd += " > /dev/null 2> '" + err.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  EXPECT_EQ(rc, 0) << cmd << "\n" << overtake::test_support::ReadTextFile(err);
-  if (rc != 0) return nlohmann::json::object();
-  return nlohmann::json::parse(overtake::test_support::ReadTextFile(out / "metrics.json"));
-}
-
-// A CSV file as rows of column name -> cell.
-std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& p) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(p);
-  std::vector<std::string> header;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    if (header.empty()) {
-      header = cells;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-std::vector<std::map<std::string, std::string>> Events(const std::string& name) {
-  return ReadCsv(TempRoot() / name / "events.csv");
-}
-
-// trajectories.csv, grouped by sample time.
-constexpr double kLength = 5.0;  // every vehicle (HDVs, and CAVs at cav.length's default)
-struct Sample {
-  std::string id, type, dir;
-  double pos = 0.0;  // front bumper along its own direction, m
-  int lane = 0;      // its own frame: 0 own lane, 1 oncoming lane
-  double speed = 0.0;
-};
-struct Trajectories {
-  std::vector<double> times;
-  std::vector<std::vector<Sample>> scenes;  // per time
-};
-
-Trajectories ReadTrajectories(const std::string& name) {
-  Trajectories t;
-  for (const auto& r : ReadCsv(TempRoot() / name / "trajectories.csv")) {
-    const double time = std::stod(r.at("time_s"));
-    if (t.times.empty() || time > t.times.back() + 1e-9) {
-      t.times.push_back(time);
-      t.scenes.emplace_back();
-    }
-    t.scenes.back().push_back({r.at("vehicle"), r.at("type"), r.at("direction"), std::stod(r.at("position_m")),
-                               std::stoi(r.at("lane")), std::stod(r.at("speed_mps"))});
-  }
-  return t;
-}
-
-// The nearest vehicle ahead of `v` in its direction and physical lane (nullptr: none).
-const Sample* Ahead(const Sample& v, const std::vector<Sample>& scene) {
-  const Sample* best = nullptr;
-  for (const Sample& o : scene)
-    if (&o != &v && o.dir == v.dir && o.lane == v.lane && o.pos > v.pos && (!best || o.pos < best->pos)) best = &o;
-  return best;
-}
-// The nearest vehicle behind `v` in its direction and physical lane (nullptr: none).
-const Sample* Behind(const Sample& v, const std::vector<Sample>& scene) {
-  const Sample* best = nullptr;
-  for (const Sample& o : scene)
-    if (&o != &v && o.dir == v.dir && o.lane == v.lane && o.pos < v.pos && (!best || o.pos > best->pos)) best = &o;
-  return best;
-}
-
-// The scene is the one designed: SUMO inserts a vehicle only where it can stop behind its
-// leader, and otherwise delays it silently (then it is not where the scene put it).
-void ExpectAllPlacedAtStart(const Trajectories& t, size_t vehicles) {
-  ASSERT_FALSE(t.scenes.empty());
-  EXPECT_EQ(t.scenes.front().size(), vehicles) << "a vehicle of the scene was not inserted in the first step";
-}
+using namespace overtake::test_support;  // scene runs (scene_runs.h)
 
 struct CavProfile {
   double max_decel = 0.0;  // m/s², over consecutive samples
@@ -177,22 +86,6 @@ std::vector<Return> Returns(const Trajectories& t) {
   return out;
 }
 
-std::string Hdv(const std::string& dir, double pos, double speed) {
-  std::ostringstream s;
-  s << "\"hdv:" << dir << ":" << pos << ":" << speed << "\"";
-  return s.str();
-}
-std::string Cav(double pos, double speed) {
-  std::ostringstream s;
-  s << "\"cav:ab:" << pos << ":" << speed << "\"";
-  return s.str();
-}
-// traffic.scenario from entries.
-std::string Scenario(const std::vector<std::string>& entries) {
-  std::string s = "traffic.scenario=[";
-  for (size_t i = 0; i < entries.size(); ++i) s += (i ? ", " : "") + entries[i];
-  return s + "]";
-}
 // Oncoming HDVs (direction ba) at 10 m/s, one every `spacing` m of the global axis from
 // x = `from` to x = `to` (the road is 2000 m; a ba vehicle at x has position 2000 - x).
 std::vector<std::string> OncomingStream(double from, double to, double spacing) {
@@ -200,20 +93,6 @@ std::vector<std::string> OncomingStream(double from, double to, double spacing) 
   for (double x = from; x <= to + 1e-9; x += spacing) out.push_back(Hdv("ba", 2000 - x, 10));
   return out;
 }
-std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
-// Hand-built scenes: no random demand, every vehicle placed at t = 0, samples at every step.
-std::vector<std::string> SceneSets(const std::vector<std::string>& entries, double duration,
-                                   const std::vector<std::string>& more = {}) {
-  std::vector<std::string> sets = {"sim.warmup=0", "traffic.flow=0", "sim.trajectory_interval=0.1",
-                                   "sim.duration=" + std::to_string(duration), Scenario(entries)};
-  sets.insert(sets.end(), more.begin(), more.end());
-  return sets;
-}
-
 // 1. Braking chain. Three CAVs at 20 m/s, 25 m apart, behind an HDV at 15 m/s that stops behind
 // a standing HDV the CAVs cannot see (it is hidden behind the HDV; occlusion), with a dense
 // oncoming stream so that no CAV can escape into the oncoming lane.
