@@ -47,6 +47,7 @@ void MarkPlanned(std::vector<Selected>& selected, const PlanMap& plans, const Fr
 }
 
 bool HasRightOfWay(const SharedPlan& plan, double own_claim, const std::string& own_id) {
+  if (plan.claim_time == kNoClaim) return false;  // a plan back in its lane from step 1 claims nothing
   if (plan.claim_time != own_claim) return plan.claim_time < own_claim;
   return plan.sender < own_id;
 }

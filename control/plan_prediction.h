@@ -42,7 +42,8 @@ std::optional<formulation::Vehicle> PlannedVehicle(const SharedPlan& plan, const
 void MarkPlanned(std::vector<Selected>& selected, const PlanMap& plans, const Frame& frame, int horizon, double dt);
 
 // True when `plan` has right of way over a CAV whose own claim is `own_claim` (kNoClaim:
-// none): the earlier claim wins; at equal claims, the smaller sender id.
+// none): the earlier claim wins; at equal claims, the smaller sender id; a plan without a
+// claim (its sender back in its own lane from step 1 on) has none.
 bool HasRightOfWay(const SharedPlan& plan, double own_claim, const std::string& own_id);
 
 }  // namespace overtake::control

@@ -297,6 +297,11 @@ TEST(RightOfWay, AHeadOnClaimWithPriorityMakesTheEgoYield) {
   const SharedPlan stays = Planned(Veh("cav.ba.1", kBackward, 150, 12, false, true), std::vector<double>(kH, 14),
                                    std::vector<int>(kH, 0));
   EXPECT_FALSE(OvertakerComing(OwnLaneSituation({{stays.sender, stays}})));
+  // One returning to its own lane now (in the ego's lane only at step 0) claims nothing.
+  SharedPlan back = Planned(Veh("cav.ba.1", kBackward, 150, 12, true, true), std::vector<double>(kH, 14),
+                            std::vector<int>(kH, 0));
+  ASSERT_EQ(back.lane[0], 0);  // the ego's lane now
+  EXPECT_FALSE(OvertakerComing(OwnLaneSituation({{back.sender, back}})));
   // A same-direction CAV overtaking ahead never makes the ego yield: its plan is an obstacle.
   SharedPlan platoon = Planned(Veh("cav.ab.1", kForward, 130, 15, true, true), std::vector<double>(kH, 18),
                                std::vector<int>(kH, 1));
