@@ -37,6 +37,12 @@ solvers::Solution Exact(const Instance& instance) {
   return solvers::Create("bnb", {{"time_limit_ms", "20000"}})->Solve(instance);
 }
 
+// A rounding backend whose statuses do not depend on the machine's load: its 500 ms default
+// time limit, on a loaded 2-core machine, turned a `no_solution` into `time_limit`.
+std::unique_ptr<solvers::Backend> Unhurried(const std::string& backend) {
+  return solvers::Create(backend, {{"time_limit_ms", "20000"}});
+}
+
 // Checks what every solve of a rounding backend must satisfy, against the exact result.
 void ExpectHonest(const solvers::Solution& s, const solvers::Solution& exact, const Instance& instance,
                   const std::string& what) {
@@ -130,7 +136,7 @@ TEST(RoundingBackends, EmptyRoadIsSolvedWithATightBound) {
   const solvers::Solution exact = Exact(instance);
   ASSERT_EQ(exact.status, Status::kOptimal);
   for (const std::string& b : kBackends) {
-    const solvers::Solution s = solvers::Create(b)->Solve(instance);
+    const solvers::Solution s = Unhurried(b)->Solve(instance);
     ExpectHonest(s, exact, instance, b);
     ASSERT_EQ(s.status, Status::kFeasible) << s.message;
     ASSERT_TRUE(s.bound.has_value()) << s.message;
@@ -145,7 +151,7 @@ TEST(RoundingBackends, SceneBoundsNeverExceedTheExactOptimum) {
     const solvers::Solution exact = Exact(instance);
     ASSERT_EQ(exact.status, Status::kOptimal);
     for (const std::string& b : kBackends) {
-      const solvers::Solution s = solvers::Create(b)->Solve(instance);
+      const solvers::Solution s = Unhurried(b)->Solve(instance);
       ExpectHonest(s, exact, instance, b);
       EXPECT_EQ(s.status, Status::kFeasible) << b << ": " << s.message;
       EXPECT_TRUE(s.bound.has_value()) << b;
@@ -156,7 +162,7 @@ TEST(RoundingBackends, SceneBoundsNeverExceedTheExactOptimum) {
 TEST(RoundingBackends, InfeasibleInstanceGivesNoSolutionNeverInfeasible) {
   const Instance instance = ts::SqueezedMidOvertake();
   for (const std::string& b : kBackends) {
-    const solvers::Solution s = solvers::Create(b)->Solve(instance);
+    const solvers::Solution s = Unhurried(b)->Solve(instance);
     EXPECT_EQ(s.status, Status::kNoSolution) << b << ": " << s.message;
     EXPECT_FALSE(s.message.empty());
   }
