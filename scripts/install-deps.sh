@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev          # dense linear algebra: QP solver, problem data
+  libboost-dev           # Boost.Math: exact Student-t quantiles for the report's intervals
   libsuitesparse-dev     # sparse factorizations
   coinor-libipopt-dev    # Ipopt: relaxation of the big-M MIQP (ipopt-round)
   libnlopt-cxx-dev       # NLopt SLSQP: relaxation of the big-M MIQP (nlopt-round)

@@ -12,6 +12,11 @@ std::string GnuplotHeader(const std::filesystem::path& png) {
          "set grid\nset key below\n";
 }
 
+std::string GnuplotSvgCopy(const std::filesystem::path& svg) {
+  return "set terminal svg size 900,600 noenhanced font \"sans,11\"\n"
+         "set output " + GnuplotString(svg.string()) + "\nreplot\nunset output\n";
+}
+
 std::string GnuplotString(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "experiments/report/report_claims.h"
 #include "experiments/report/run_metrics.h"
 #include "experiments/sweep/toml_text.h"
 
@@ -39,18 +40,31 @@ std::string Cell(const SeedStatistics& s, const char* format) {
   if (s.n == 0) return "–";
   std::string cell = Format(format, s.mean);
   const Band band = ShownBand(s);
-  if (s.n > 1) cell += " [" + Format(format, band.lo) + ", " + Format(format, band.hi) + "]";
+  if (s.n > 1 || s.kind == IntervalKind::kWilson) cell += " [" + Format(format, band.lo) + ", " + Format(format, band.hi) + "]";
   return cell;
 }
 
 }  // namespace
 
+std::string RepoRelative(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path absolute = fs::weakly_canonical(fs::absolute(path), ec);
+  if (ec) return path.string();
+  for (fs::path dir = absolute.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / ".git", ec)) return fs::relative(absolute, dir, ec).string();
+    if (dir == dir.root_path()) break;
+  }
+  return path.string();
+}
+
 std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggregate& aggregate,
-                                const std::vector<Figure>& figures, const std::vector<std::string>& problems) {
+                                const std::vector<Figure>& figures, const std::vector<std::string>& problems,
+                                double control_period_ms) {
   std::ostringstream md;
   md << "# Sweep report\n\n"
-     << "- sweep file: `" << manifest.spec.source.string() << "`\n"
-     << "- base config: `" << manifest.spec.base.string() << "`\n";
+     << "- sweep file: `" << RepoRelative(manifest.spec.source) << "`\n"
+     << "- base config: `" << RepoRelative(manifest.spec.base) << "`\n";
   for (const GridAxis& axis : manifest.spec.grid) {
     md << "- grid `" << axis.key << "`:";
     for (const std::string& v : axis.values) md << " " << DisplayText(v);
@@ -60,8 +74,10 @@ std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggrega
   md << "- points: " << manifest.points.size() << "; per-point values in `../summary.csv`, over seeds in "
      << "`aggregate.csv`\n\n"
      << "Cells are the mean over seeds; with several seeds, brackets give the 95% t-interval "
-     << "x̄ ± t(0.975, n-1) s/√n when n >= " << kMinSeedsForInterval << ", else the min-max range "
-     << "(aggregate.csv has both). Collisions and fallbacks are per run.\n\n|";
+     << "x̄ ± t(0.975, n-1) s/√n (exact Student quantiles, clipped at 0) when n >= " << kMinSeedsForInterval
+     << ", else the min-max range (aggregate.csv has both). The success ratio is pooled over seeds "
+     << "(all successes / all attempts) with its 95% Wilson interval, also for one seed. Collisions and "
+     << "fallbacks are per run.\n\n|";
   for (const std::string& label : aggregate.labels) md << " " << label << " |";
   md << " runs |";
   for (const TableColumn& c : kTable) md << " " << c.header << " |";
@@ -75,7 +91,8 @@ std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggrega
     for (const TableColumn& c : kTable) md << " " << Cell(g.metrics[MetricIndex(c.metric)], c.format) << " |";
     md << "\n";
   }
-  md << "\n## Figures\n\n";
+  md << "\n" << ClaimsMarkdown(aggregate, control_period_ms);
+  md << "\n## Figures\n\nEach figure is a PNG with an SVG beside it, and its gnuplot script and data (NAME.gp, NAME.dat).\n\n";
   for (const Figure& f : figures) md << "- " << f.caption << "\n\n  ![" << f.caption << "](" << f.file << ")\n\n";
   if (!problems.empty()) {
     md << "## Missing\n\n";

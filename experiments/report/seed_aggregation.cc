@@ -33,12 +33,20 @@ SeedAggregate AggregateOverSeeds(const SweepTable& table, const std::string& see
     members[it->second].push_back(&row);
   }
   const std::size_t columns = MetricColumns().size();
+  const std::size_t ratio = MetricIndex("success_ratio"), successes = MetricIndex("successes"),
+                    attempts = MetricIndex("attempts");
+  auto column = [&](std::size_t g, std::size_t m) {
+    std::vector<double> values;
+    for (const SweepRow* row : members[g]) values.push_back(row->metrics[m]);
+    return values;
+  };
   for (std::size_t g = 0; g < out.groups.size(); ++g) {
     out.groups[g].runs = static_cast<int>(members[g].size());
     for (std::size_t m = 0; m < columns; ++m) {
-      std::vector<double> values;
-      for (const SweepRow* row : members[g]) values.push_back(row->metrics[m]);
-      out.groups[g].metrics.push_back(Summarize(values));
+      // The success ratio pools the seeds' attempts (a Wilson interval): the mean of per-seed
+      // ratios would weigh a seed with 2 attempts like one with 200, and skip seeds with none.
+      out.groups[g].metrics.push_back(m == ratio ? PooledProportion(column(g, successes), column(g, attempts))
+                                                 : Summarize(column(g, m)));
     }
   }
   return out;

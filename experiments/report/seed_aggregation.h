@@ -26,10 +26,12 @@ struct SeedAggregate {
 };
 
 // Groups by every grid axis except `seed_key` (each row its own group when the grid has
-// no seed axis).
+// no seed axis). Every metric gets Summarize over its seeds (a t-interval clipped at 0), but
+// success_ratio, which is the pooled successes / attempts with its Wilson interval.
 SeedAggregate AggregateOverSeeds(const SweepTable& table, const std::string& seed_key = kSeedKey);
 
-// Header: labels, runs, then per metric <name>_mean, _lo, _hi, _min, _max.
+// Header: labels, runs, then per metric <name>_mean, _lo, _hi, _min, _max (success_ratio:
+// pooled mean and Wilson interval; min and max over the seeds' ratios).
 void WriteAggregateCsv(const std::filesystem::path& path, const SeedAggregate& aggregate);
 
 }  // namespace overtake::experiments

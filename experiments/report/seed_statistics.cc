@@ -4,48 +4,89 @@
 #include <cmath>
 #include <limits>
 
-namespace overtake::experiments {
+#include <boost/math/distributions/students_t.hpp>
 
-double StudentT975(int df) {
-  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  if (df < 1) return std::numeric_limits<double>::quiet_NaN();
-  if (df <= 30) return kTable[df - 1];
-  const double z = 1.959964;
-  return z + (z * z * z + z) / (4.0 * df);
+namespace overtake::experiments {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kZ975 = 1.959963984540054;  // the standard normal 0.975 quantile
+
+std::vector<double> Numbers(const std::vector<double>& values) {
+  std::vector<double> x;
+  for (double v : values)
+    if (!std::isnan(v)) x.push_back(v);
+  return x;
 }
 
-SeedStatistics Summarize(const std::vector<double>& values) {
-  std::vector<double> x;
-  for (double v : values) {
-    if (!std::isnan(v)) x.push_back(v);
-  }
+void SetRange(const std::vector<double>& x, SeedStatistics& s) {
+  s.min = x.empty() ? kNan : *std::min_element(x.begin(), x.end());
+  s.max = x.empty() ? kNan : *std::max_element(x.begin(), x.end());
+}
+
+}  // namespace
+
+double StudentT975(int df) {
+  if (df < 1) return kNan;
+  return boost::math::quantile(boost::math::complement(boost::math::students_t(df), 0.025));
+}
+
+SeedStatistics Summarize(const std::vector<double>& values, double floor) {
+  const std::vector<double> x = Numbers(values);
   SeedStatistics s;
   s.n = static_cast<int>(x.size());
   if (x.empty()) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.mean = s.lo = s.hi = s.min = s.max = nan;
+    s.mean = s.lo = s.hi = s.min = s.max = kNan;
     return s;
   }
   double sum = 0.0;
   for (double v : x) sum += v;
   s.mean = sum / s.n;
-  s.min = *std::min_element(x.begin(), x.end());
-  s.max = *std::max_element(x.begin(), x.end());
+  SetRange(x, s);
   s.lo = s.hi = s.mean;
   if (s.n >= 2) {
     double ss = 0.0;
     for (double v : x) ss += (v - s.mean) * (v - s.mean);
     const double half = StudentT975(s.n - 1) * std::sqrt(ss / (s.n - 1)) / std::sqrt(static_cast<double>(s.n));
-    s.lo = s.mean - half;
+    s.lo = std::max(floor, s.mean - half);
     s.hi = s.mean + half;
   }
   return s;
 }
 
+SeedStatistics PooledProportion(const std::vector<double>& successes, const std::vector<double>& trials) {
+  SeedStatistics s;
+  s.kind = IntervalKind::kWilson;
+  double k = 0.0, n = 0.0;
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < successes.size() && i < trials.size(); ++i) {
+    if (std::isnan(successes[i]) || std::isnan(trials[i]) || trials[i] <= 0) continue;
+    k += successes[i];
+    n += trials[i];
+    ratios.push_back(successes[i] / trials[i]);
+  }
+  s.n = static_cast<int>(n);
+  SetRange(ratios, s);
+  if (n <= 0) {
+    s.mean = s.lo = s.hi = kNan;
+    return s;
+  }
+  const double p = k / n, z2 = kZ975 * kZ975;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = kZ975 * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n);
+  s.mean = p;
+  s.lo = std::max(0.0, centre - half);
+  s.hi = std::min(1.0, centre + half);
+  return s;
+}
+
 Band ShownBand(const SeedStatistics& s) {
-  return s.n >= kMinSeedsForInterval ? Band{s.lo, s.hi} : Band{s.min, s.max};
+  if (s.kind == IntervalKind::kWilson || s.n >= kMinSeedsForInterval) return Band{s.lo, s.hi};
+  return Band{s.min, s.max};
+}
+
+const char* BandName(const SeedStatistics& s) {
+  return s.kind == IntervalKind::kWilson ? "95% Wilson interval (pooled over seeds)" : BandName(s.n);
 }
 
 const char* BandName(int n) { return n >= kMinSeedsForInterval ? "95% t-interval over seeds" : "min-max over seeds"; }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "experiments/report/gnuplot.h"
+#include "experiments/report/paper_reference.h"
 #include "experiments/report/run_metrics.h"
 #include "experiments/sweep/toml_text.h"
 #include "io/atomic_file.h"
@@ -112,14 +113,19 @@ int MaxRuns(const SeedAggregate& aggregate) {
   return runs;
 }
 
-std::string SeedNote(const SeedAggregate& aggregate, bool bars) {
+// "mean of 3 seeds, bars: <BandName>" for the figure of `metric` (success_ratio: pooled).
+std::string SeedNote(const SeedAggregate& aggregate, bool bars, std::size_t metric) {
   const int runs = MaxRuns(aggregate);
-  if (runs <= 1) return "one seed per point";
-  return "mean of " + std::to_string(runs) + " seeds" + (bars ? std::string(", bars: ") + BandName(runs) : "");
+  const bool pooled = aggregate.groups.front().metrics[metric].kind == IntervalKind::kWilson;
+  if (runs <= 1 && !pooled) return "one seed per point";
+  const std::string what = pooled ? "pooled over " + std::to_string(runs) + (runs == 1 ? " seed" : " seeds")
+                                  : "mean of " + std::to_string(runs) + " seeds";
+  if (!bars) return what;
+  return what + ", bars: " + (pooled ? BandName(aggregate.groups.front().metrics[metric]) : BandName(runs));
 }
 
-std::string SecondLine(const FigureSettings& settings, const SeedAggregate& aggregate, bool bars) {
-  return (settings.context.empty() ? "" : settings.context + "; ") + SeedNote(aggregate, bars);
+std::string SecondLine(const FigureSettings& settings, const SeedAggregate& aggregate, bool bars, std::size_t metric) {
+  return (settings.context.empty() ? "" : settings.context + "; ") + SeedNote(aggregate, bars, metric);
 }
 
 // Series i of n is drawn shifted by (i - (n-1)/2) * 1% of the x span, so that the bars of
@@ -158,7 +164,7 @@ bool Draw(const fs::path& dir, const std::string& name, const std::string& data,
           std::vector<std::string>* problems) {
   io::AtomicWriteFile(dir / (name + ".dat"), data);
   std::string why;
-  const std::string script = GnuplotHeader(dir / (name + ".png")) + body;
+  const std::string script = GnuplotHeader(dir / (name + ".png")) + body + GnuplotSvgCopy(dir / (name + ".svg"));
   if (RunGnuplot(dir / (name + ".gp"), script, &why)) return true;
   problems->push_back(name + ".png: " + why);
   return false;
@@ -177,7 +183,8 @@ void DrawLineFigures(const fs::path& dir, const SeedAggregate& aggregate, const 
       const std::string name = std::string(metric.column) + "_over_" + axis.name;
       const std::string title = std::string(metric.title) + " over " + axis.title;
       std::ostringstream gp;
-      gp << "set title " << GnuplotString(title + "\n" + SecondLine(settings, aggregate, true)) << "\n"
+      const std::size_t column = MetricIndex(metric.column);
+      gp << "set title " << GnuplotString(title + "\n" + SecondLine(settings, aggregate, true, column)) << "\n"
          << "set xlabel " << GnuplotString(axis.label) << "\n"
          << "set ylabel " << GnuplotString(MetricColumns()[MetricIndex(metric.column)].label) << "\n"
          << "set offsets graph 0.03, graph 0.03, 0, 0\n"
@@ -190,7 +197,7 @@ void DrawLineFigures(const fs::path& dir, const SeedAggregate& aggregate, const 
       gp << "\n";
       const std::string script = "cd " + GnuplotString(dir.string()) + "\n" + gp.str();
       if (Draw(dir, name, LineData(series, MetricIndex(metric.column)), script, problems)) {
-        figures.push_back({name + ".png", title + " (" + SeedNote(aggregate, true) + ")"});
+        figures.push_back({name + ".png", title + " (" + SeedNote(aggregate, true, column) + ")"});
       }
     }
   }
@@ -238,7 +245,7 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
   const double budget = settings.control_period_ms;
   std::ostringstream gp;
   gp << "cd " << GnuplotString(dir.string()) << "\n"
-     << "set title " << GnuplotString("MPC solve time per point (p50 solid, p99 dashed)\n" + SecondLine(settings, aggregate, false))
+     << "set title " << GnuplotString("MPC solve time per point (p50 solid, p99 dashed)\n" + SecondLine(settings, aggregate, false, p50))
      << "\n"
      << "set xlabel " << GnuplotString(axis != nullptr ? axis->label : "grid point") << "\n"
      << "set ylabel \"solve time per MPC step (ms, log scale)\"\n"
@@ -249,6 +256,10 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
      << " nohead lw 2 dt 3 lc rgb \"black\"\n"
      << "set label " << GnuplotString("control period Ts = " + Num(budget) + " ms (the solve budget)")
      << " at graph 0.02, first " << Num(budget * 1.3) << "\n"
+     << "set arrow from graph 0, first " << Num(kPaperMeanSolveMs) << " to graph 1, first " << Num(kPaperMeanSolveMs)
+     << " nohead lw 1 dt 4 lc rgb \"gray40\"\n"
+     << "set label " << GnuplotString("the paper's mean solve time, " + Num(kPaperMeanSolveMs) + " ms")
+     << " at graph 0.02, first " << Num(kPaperMeanSolveMs * 1.3) << " tc rgb \"gray40\"\n"
      << xtics.str() << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string t = series[i].title.empty() ? "" : series[i].title + " ";
@@ -260,7 +271,8 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
   gp << "\n";
   if (Draw(dir, name, data.str(), gp.str(), problems)) {
     figures.push_back({name + ".png", "Solve time p50 / p99 per point against the " +
-                                          Num(settings.control_period_ms) + " ms control period"});
+                                          Num(settings.control_period_ms) + " ms control period and the paper's " +
+                                          Num(kPaperMeanSolveMs) + " ms mean"});
   }
 }
 

@@ -71,7 +71,7 @@ SweepReportSummary WriteSweepReport(const fs::path& sweep_dir) {
   const std::vector<Figure> figures = DrawSweepFigures(report_dir, aggregate, settings, &summary.problems);
   for (const Figure& f : figures) summary.figures.push_back((report_dir / f.file).string());
   summary.report_md = report_dir / "report.md";
-  io::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems));
+  io::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems, settings.control_period_ms));
   return summary;
 }
 

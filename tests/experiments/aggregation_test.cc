@@ -62,9 +62,13 @@ TEST(RunMetrics, AMetricsFileWithoutTheFormatTagIsAnErrorNamingFileAndFormat) {
   EXPECT_NE(ErrorOf(WriteRun("array", "[1, 2]", "")).find("format: expected"), std::string::npos);
 }
 
-SweepRow Row(const std::string& flow, const std::string& seed, double ratio) {
+SweepRow Row(const std::string& flow, const std::string& seed, double per_cav, double successes = 0,
+             double attempts = 0) {
   std::vector<double> metrics(MetricColumns().size(), std::nan(""));
-  metrics[MetricIndex("success_ratio")] = ratio;
+  metrics[MetricIndex("attempts_per_cav")] = per_cav;
+  metrics[MetricIndex("successes")] = successes;
+  metrics[MetricIndex("attempts")] = attempts;
+  metrics[MetricIndex("success_ratio")] = attempts > 0 ? successes / attempts : std::nan("");
   return {{"flow=" + flow + "_seed=" + seed, {{"traffic.flow", flow}, {"sim.seed", seed}}}, metrics};
 }
 
@@ -77,9 +81,23 @@ TEST(SeedAggregation, GroupsEveryAxisButTheSeed) {
   ASSERT_EQ(a.groups.size(), 2u);
   EXPECT_EQ(a.groups[0].values[0].value, "2");
   EXPECT_EQ(a.groups[0].runs, 2);
-  EXPECT_DOUBLE_EQ(a.groups[0].metrics[MetricIndex("success_ratio")].mean, 0.6);
+  EXPECT_DOUBLE_EQ(a.groups[0].metrics[MetricIndex("attempts_per_cav")].mean, 0.6);
   EXPECT_EQ(a.groups[1].runs, 1);
-  EXPECT_DOUBLE_EQ(a.groups[1].metrics[MetricIndex("success_ratio")].hi, 0.9);
+  EXPECT_DOUBLE_EQ(a.groups[1].metrics[MetricIndex("attempts_per_cav")].hi, 0.9);
+}
+
+TEST(SeedAggregation, TheSuccessRatioIsPooledOverSeeds) {
+  // 1/2 and 90/100: the mean of the ratios would be 0.7; pooled it is 91/102.
+  SweepTable table;
+  table.grid = {{"traffic.flow", {"2"}}, {"sim.seed", {"1", "2", "3"}}};
+  table.rows = {Row("2", "1", 0, 1, 2), Row("2", "2", 0, 90, 100), Row("2", "3", 0, 0, 0)};
+  const SeedStatistics s = AggregateOverSeeds(table).groups[0].metrics[MetricIndex("success_ratio")];
+  EXPECT_EQ(s.kind, IntervalKind::kWilson);
+  EXPECT_DOUBLE_EQ(s.mean, 91.0 / 102.0);
+  EXPECT_EQ(s.n, 102);
+  EXPECT_LT(s.lo, s.mean);
+  EXPECT_GT(s.hi, s.mean);
+  EXPECT_DOUBLE_EQ(s.min, 0.5);
 }
 
 TEST(SeedAggregation, WithoutASeedAxisEachRowIsAGroup) {
