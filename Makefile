@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 OVERTAKE := $(BUILD_DIR)/bin/overtake
 
-.PHONY: all deps configure build run test test-unit bench clean
+.PHONY: all deps configure build run test test-unit bench reproduce clean
 
 all: build
 
@@ -31,6 +31,10 @@ test-unit: build
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
+
+# The paper's figures at full size (flow and penetration sweeps, 5 seeds, 1 h runs; resumable).
+reproduce: build
+	@bash scripts/reproduce.sh $(BUILD_DIR)
 
 clean:
 	@rm -rf $(BUILD_DIR)

@@ -42,6 +42,13 @@ Decision FallbackDecision(const formulation::Instance& in, const ControlSettings
   return d;
 }
 
+double PeriodSolveMs(const Decision& d) {
+  double ms = d.candidate_solve_ms.empty() ? d.solution.solve_time_ms : 0.0;
+  for (double x : d.candidate_solve_ms) ms += x;
+  if (d.relaxed_solution) ms += d.relaxed_solution->solve_time_ms;
+  return ms;
+}
+
 SharedPlan PlanToShare(const VehicleState& cav, const Decision& d, double dt, double time) {
   const formulation::Plan& plan = d.solution.plan;
   if (d.plan == PlanKind::kNone || d.fallback != FallbackKind::kNone || d.shield.change_vetoed || plan.u.empty()) {

@@ -51,6 +51,10 @@ struct Decision {
 //   g = fallback_return_gap; else stay and brake.
 Decision FallbackDecision(const formulation::Instance& instance, const ControlSettings& settings);
 
+// The wall time of every solve of one decision, ms: the candidate solves (safe profile) or
+// the one solve (paper's), plus the fallback's re-solve; what the control budget sees.
+double PeriodSolveMs(const Decision& decision);
+
 // What a CAV broadcasts for `decision` made at `time` (v2v.share_plans, shared_plans.h): the
 // applied plan, its u(1) the target speed the shield left (a speed cap lowers it); a
 // retraction when no backend plan was applied as planned (a fallback, or a lane change the

@@ -6,7 +6,7 @@ overtake_add_library(overtake_experiments overtake::experiments
           sweep/point_folder.cc sweep/local_executor.cc sweep/slurm_script.cc sweep/sweep_manifest.cc
           report/run_metrics.cc report/seed_statistics.cc report/sweep_table.cc
           report/seed_aggregation.cc report/gnuplot.cc report/sweep_figures.cc report/report_markdown.cc
-          report/sweep_report.cc report/run_report.cc report/report_claims.cc
+          report/sweep_report.cc report/run_report.cc report/report_claims.cc report/solve_distribution.cc
   DEPS overtake::config overtake::io overtake::sim_core overtake::solver_config nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::TOMLPP)
 target_compile_definitions(overtake_experiments PRIVATE OVERTAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -48,13 +48,8 @@ void Metrics::OnDecision(const std::string& backend, const control::Decision& d,
   std::vector<double>& ms = solve_ms_[backend];
   if (d.candidate_solve_ms.empty()) ms.push_back(d.solution.solve_time_ms);
   ms.insert(ms.end(), d.candidate_solve_ms.begin(), d.candidate_solve_ms.end());
-  double period = d.candidate_solve_ms.empty() ? d.solution.solve_time_ms : 0.0;
-  for (double x : d.candidate_solve_ms) period += x;
-  if (d.relaxed_solution) {
-    ms.push_back(d.relaxed_solution->solve_time_ms);
-    period += d.relaxed_solution->solve_time_ms;
-  }
-  period_ms_.push_back(period);
+  if (d.relaxed_solution) ms.push_back(d.relaxed_solution->solve_time_ms);
+  period_ms_.push_back(control::PeriodSolveMs(d));
   ++solves_;
   ++fallback_kinds_[d.fallback];
   ++plan_kinds_[d.plan];

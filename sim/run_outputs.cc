@@ -27,7 +27,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
                                    "ended_by", "min_ttc_s", "conflicts", "standoffs"}),
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
-                                   "vehicles", "plan", "shield"}),
+                                   "vehicles", "plan", "shield", "period_ms"}),
       trajectories_(out / "trajectories.csv",
                     {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
       dump_dir_(std::move(dump_dir)),
@@ -51,7 +51,8 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                std::to_string(static_cast<int>(d.fallback)),
                relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? io::CsvNumber(relaxed->solve_time_ms) : "",
                std::to_string(instance.ego.lane), std::to_string(d.target_lane), io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
-               std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield)});
+               std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield),
+               io::CsvNumber(control::PeriodSolveMs(d))});
   if (!dump_dir_.empty() && solve_count_ % dump_every_ == 0) {
     std::ostringstream name;
     name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav.id << ".json";

@@ -60,7 +60,7 @@ std::string RepoRelative(const std::filesystem::path& path) {
 
 std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggregate& aggregate,
                                 const std::vector<Figure>& figures, const std::vector<std::string>& problems,
-                                double control_period_ms) {
+                                double control_period_ms, const std::string& solve_time_section) {
   std::ostringstream md;
   md << "# Sweep report\n\n"
      << "- sweep file: `" << RepoRelative(manifest.spec.source) << "`\n"
@@ -91,7 +91,7 @@ std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggrega
     for (const TableColumn& c : kTable) md << " " << Cell(g.metrics[MetricIndex(c.metric)], c.format) << " |";
     md << "\n";
   }
-  md << "\n" << ClaimsMarkdown(aggregate, control_period_ms);
+  md << "\n" << ClaimsMarkdown(aggregate, control_period_ms) << "\n" << solve_time_section;
   md << "\n## Figures\n\nEach figure is a PNG with an SVG beside it, and its gnuplot script and data (NAME.gp, NAME.dat).\n\n";
   for (const Figure& f : figures) md << "- " << f.caption << "\n\n  ![" << f.caption << "](" << f.file << ")\n\n";
   if (!problems.empty()) {

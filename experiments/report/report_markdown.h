@@ -15,7 +15,7 @@ namespace overtake::experiments {
 
 std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggregate& aggregate,
                                 const std::vector<Figure>& figures, const std::vector<std::string>& problems,
-                                double control_period_ms);
+                                double control_period_ms, const std::string& solve_time_section = "");
 
 // `path` relative to the git repository that holds it (the nearest parent folder with a
 // .git), so that report.md reads the same on every clone; `path` itself outside any.

@@ -6,6 +6,7 @@
 #include "config/config.h"
 #include "experiments/report/report_markdown.h"
 #include "experiments/report/seed_aggregation.h"
+#include "experiments/report/solve_distribution.h"
 #include "experiments/report/sweep_figures.h"
 #include "experiments/report/sweep_table.h"
 #include "experiments/sweep/sweep_manifest.h"
@@ -68,10 +69,13 @@ SweepReportSummary WriteSweepReport(const fs::path& sweep_dir) {
   summary.problems = table.missing;
   const FigureSettings settings =
       table.rows.empty() ? FigureSettings{} : FigureSettingsFromRun(manifest, sweep_dir / "runs" / table.rows[0].point.id);
-  const std::vector<Figure> figures = DrawSweepFigures(report_dir, aggregate, settings, &summary.problems);
+  std::vector<Figure> figures = DrawSweepFigures(report_dir, aggregate, settings, &summary.problems);
+  const std::vector<SolveQuantiles> quantiles =
+      DrawSolveDistribution(sweep_dir, report_dir, table, settings, &figures, &summary.problems);
   for (const Figure& f : figures) summary.figures.push_back((report_dir / f.file).string());
   summary.report_md = report_dir / "report.md";
-  io::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems, settings.control_period_ms));
+  io::AtomicWriteFile(summary.report_md, SweepReportMarkdown(manifest, aggregate, figures, summary.problems, settings.control_period_ms,
+                                                               SolveDistributionMarkdown(quantiles, settings.control_period_ms)));
   return summary;
 }
 
