@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "experiments/report/run_report.h"
 #include "experiments/report/sweep_report.h"
 
@@ -27,7 +28,7 @@ int ReportSweep(const fs::path& dir) {
   std::cout << "report: " << s.rows << " of " << s.points << " points; " << s.report_md.string() << "\n";
   for (const std::string& f : s.figures) std::cout << "  " << f << "\n";
   for (const std::string& p : s.problems) std::cerr << "  missing: " << p << "\n";
-  return s.rows > 0 ? 0 : 1;
+  return s.rows > 0 ? kExitOk : kExitFailed;
 }
 
 int ReportRun(const fs::path& dir, const std::string& direction) {
@@ -36,10 +37,10 @@ int ReportRun(const fs::path& dir, const std::string& direction) {
   const std::string png = ex::DrawSpaceTime(dir, {ex::FindSpaceTimeScript(), direction}, &why);
   if (png.empty()) {
     std::cerr << "report: no space-time plot: " << why << "\n";
-    return 1;
+    return kExitFailed;
   }
   std::cout << "  space-time plot: " << png << "\n";
-  return 0;
+  return kExitOk;
 }
 
 int RunReport(const ReportArgs& args) {
@@ -48,10 +49,10 @@ int RunReport(const ReportArgs& args) {
     if (fs::exists(dir / "sweep.json")) return ReportSweep(dir);
     if (fs::exists(dir / "metrics.json")) return ReportRun(dir, args.direction);
     std::cerr << "overtake report: " << args.dir << ": neither a sweep folder (sweep.json) nor a run folder (metrics.json)\n";
-    return 2;
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "overtake report: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
 }
 

@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "config/config.h"
 #include "sim/run.h"
+#include "solvers/settings.h"
 
 namespace overtake::cli {
 namespace {
@@ -22,6 +24,12 @@ struct SimulateArgs {
   int dump_every = 1;
   bool quiet = false;
 };
+
+// Prints the error (on a new line: a progress line may be open) and returns `code`.
+int Failed(const std::exception& e, int code) {
+  std::cerr << "\novertake simulate: " << e.what() << "\n";
+  return code;
+}
 
 int RunSimulate(const SimulateArgs& args) {
   try {
@@ -38,10 +46,13 @@ int RunSimulate(const SimulateArgs& args) {
     std::cerr << "simulate: " << summary.simulated_s << " s simulated in " << summary.wall_s
               << " s wall (real-time factor " << (summary.wall_s > 0 ? summary.simulated_s / summary.wall_s : 0.0)
               << "x); results in " << args.out << "\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "\novertake simulate: " << e.what() << "\n";
-    return 2;
+    return kExitOk;
+  } catch (const config::ConfigError& e) {  // a bad key or value in the config or a --set
+    return Failed(e, kExitUsage);
+  } catch (const solvers::SettingsError& e) {  // a bad backend name or backend setting
+    return Failed(e, kExitUsage);
+  } catch (const std::exception& e) {  // the run itself failed (SUMO, netconvert, I/O)
+    return Failed(e, kExitFailed);
   }
 }
 

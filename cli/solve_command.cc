@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "config/config.h"
 #include "formulation/instance_io.h"
 #include "solvers/backend_from_config.h"
@@ -62,7 +63,7 @@ int RunSolve(const SolveArgs& args) {
     config.RequireAllKnown();
   } catch (const std::exception& e) {
     std::cerr << "overtake solve: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   solvers::SolveOptions options;
   if (args.time_limit_ms > 0) options.time_limit_ms = args.time_limit_ms;
@@ -81,7 +82,7 @@ int RunSolve(const SolveArgs& args) {
     if (solution.status == solvers::Status::kError) ++failures;
     output.WriteLine(solvers::SolutionToJson(solution, path).dump());
   }
-  return failures == 0 ? 0 : 1;
+  return failures == 0 ? kExitOk : kExitFailed;
 }
 
 }  // namespace
