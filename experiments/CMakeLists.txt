@@ -1,9 +1,12 @@
 # overtake_experiments: parameter sweeps over `overtake simulate` (grid expansion, point
-# validation, local / Slurm execution, sweep.json) and their reports (summary and seed
-# aggregate CSVs, gnuplot figures, report.md). Needs the simulation layer's settings.
+# validation, local / GNU parallel / Slurm execution, progress, sweep.json) and their
+# reports (summary and seed aggregate CSVs, gnuplot figures, report.md). Needs the
+# simulation layer's settings.
 overtake_add_library(overtake_experiments overtake::experiments
   SOURCES sweep/sweep_spec.cc sweep/toml_text.cc sweep/grid.cc sweep/point_validation.cc sweep/point_status.cc
-          sweep/point_folder.cc sweep/local_executor.cc sweep/slurm_script.cc sweep/sweep_manifest.cc
+          sweep/point_folder.cc sweep/process.cc sweep/shell_line.cc sweep/local_executor.cc sweep/joblog.cc
+          sweep/parallel_executor.cc sweep/slurm_script.cc sweep/executor_options.cc sweep/progress.cc
+          sweep/sweep_manifest.cc sweep/sweep_plan.cc
           report/run_metrics.cc report/seed_statistics.cc report/sweep_table.cc
           report/seed_aggregation.cc report/gnuplot.cc report/sweep_figures.cc report/report_markdown.cc
           report/sweep_report.cc report/run_report.cc

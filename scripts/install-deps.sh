@@ -17,6 +17,8 @@ packages=(
   libcli11-dev           # the overtake command line
   gnuplot-nox            # figures from CSV
   python3                # make run / make bench summaries (tables from JSON and CSV)
+  parallel               # GNU parallel: `overtake sweep --executor parallel`, here or over ssh
+  slurm-wlm munge        # Slurm (sbatch) and its authentication: `--executor slurm --submit`, the slurm test
 )
 
 missing=()

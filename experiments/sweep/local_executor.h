@@ -4,7 +4,6 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,9 +16,6 @@ struct LocalExecutorSettings {
   std::filesystem::path binary;  // the overtake binary (the running one: /proc/self/exe)
   int jobs = 1;                  // processes at a time, >= 1
 };
-
-// Called after each point finishes, with its index into `commands`.
-using PointFinished = std::function<void(std::size_t index, const PointResult& result)>;
 
 // Runs commands[i] for every i in `todo`; returns a result per command (kPending for those
 // not in `todo`). kRan needs exit code 0 and a metrics.json.

@@ -48,4 +48,20 @@ void PreparePointFolder(const PointCommand& command) {
   io::AtomicWriteFile(command.folder / "point.json", CommandRecord(command));
 }
 
+PointResult RunOutcome(const PointCommand& command, int exit_code, double wall_s) {
+  PointResult r;
+  r.wall_s = wall_s;
+  r.exit_code = exit_code;
+  const std::string log = (command.folder / "simulate.log").string();
+  if (exit_code == 0 && fs::exists(command.folder / "metrics.json")) {
+    r.status = PointStatus::kRan;
+    r.message = log;
+  } else {
+    r.status = PointStatus::kFailed;
+    r.message = (exit_code < 0 ? "killed by signal " + std::to_string(-exit_code)
+                               : "exit code " + std::to_string(exit_code)) + ", see " + log;
+  }
+  return r;
+}
+
 }  // namespace overtake::experiments

@@ -31,4 +31,8 @@ PointStatus ExistingResult(const PointCommand& command);
 // Creates the folder and writes point.json (atomically).
 void PreparePointFolder(const PointCommand& command);
 
+// What a finished run of `command` gave, whichever executor ran it: kRan needs exit code 0
+// and a metrics.json; otherwise kFailed with the exit code (or -signal) and its log.
+PointResult RunOutcome(const PointCommand& command, int exit_code, double wall_s);
+
 }  // namespace overtake::experiments

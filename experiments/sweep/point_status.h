@@ -1,6 +1,8 @@
 // What became of one sweep point.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 
 namespace overtake::experiments {
@@ -24,5 +26,8 @@ struct PointResult {
   double wall_s = 0.0;    // wall time of the run, s (0 when not run now)
   std::string message = "not run";  // why it failed, or where its log is
 };
+
+// Called by an executor after each point finishes, with its index into the sweep's commands.
+using PointFinished = std::function<void(std::size_t index, const PointResult& result)>;
 
 }  // namespace overtake::experiments

@@ -1,10 +1,19 @@
 # Sweep and report: unit tests (grid expansion, sweep-file errors, seed statistics,
-# aggregation; no SUMO) and one tiny end-to-end sweep + report (label sumo).
+# aggregation, executor flags and scripts, progress; no SUMO), the sweep's flag checks on the
+# binary (unit), tiny end-to-end sweeps with the local and GNU parallel executors (label
+# sumo), and a sweep through a single-node Slurm cluster the test starts (label slurm).
 if(TARGET overtake_experiments)
   overtake_add_test(experiments_unit_test
     SOURCES sweep_spec_test.cc grid_test.cc point_validation_test.cc seed_statistics_test.cc aggregation_test.cc
-            toml_text_test.cc
+            toml_text_test.cc executor_options_test.cc executor_scripts_test.cc progress_test.cc
+            parallel_executor_test.cc
     LIBS overtake::experiments
     LABELS unit TIMEOUT 60)
+  overtake_add_cli_test(experiments_sweep_cli_test SOURCES sweep_cli_test.cc LABELS unit TIMEOUT 60)
   overtake_add_cli_test(experiments_sweep_sumo_test SOURCES sweep_end_to_end_test.cc LABELS sumo TIMEOUT 600)
+  overtake_add_cli_test(experiments_sweep_executors_test SOURCES sweep_executors_test.cc LIBS overtake::experiments
+                        LABELS sumo TIMEOUT 600)
+  overtake_add_cli_test(experiments_slurm_test SOURCES slurm_sweep_test.cc LABELS slurm TIMEOUT 600)
+  # Where Slurm is not available the test calls GTEST_SKIP; CTest then reports it as skipped.
+  set_tests_properties(experiments_slurm_test PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()

@@ -2,8 +2,6 @@
 // then a resumed sweep, a failing point, and the report.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/experiments/sweep_results.h"
+#include "tests/support/run_binary.h"
 #include "tests/support/temp_files.h"
 
 namespace {
@@ -22,17 +22,12 @@ fs::path TempRoot() { return overtake::test_support::ScratchFolder("overtake_swe
 std::string ReadFile(const fs::path& p) { return overtake::test_support::ReadTextFile(p); }
 
 fs::path WriteSweep(const std::string& name, const std::string& grid) {
-  const fs::path file = TempRoot() / (name + ".toml");
-  std::ofstream(file) << "base = \"" << OVERTAKE_SOURCE_DIR << "/experiments/configs/demo.toml\"\n[grid]\n"
-                      << grid << "[set]\n\"sim.duration\" = 20\n\"sim.warmup\" = 0\n";
-  return file;
+  return overtake::test_support::WriteTinySweep(TempRoot(), name, grid, 20);
 }
 
+// The exit code; stdout and stderr in TempRoot()/<log>.out and .err.
 int Overtake(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(OVERTAKE_BINARY) + " " + args + " > '" + (TempRoot() / (log + ".out")).string() +
-                          "' 2> '" + (TempRoot() / (log + ".err")).string() + "'";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return overtake::test_support::RunOvertake(TempRoot(), log, args).exit_code;
 }
 
 TEST(SweepEndToEnd, RunsResumesAndReports) {
