@@ -9,9 +9,16 @@ std::string ShellQuote(const std::string& text) {
 }
 
 std::string PointShellLine(const PointCommand& command, const std::filesystem::path& binary) {
-  std::string line = "cd " + ShellQuote(command.folder.string()) + " && exec";
-  for (const std::string& arg : command.Argv(binary)) line += " " + ShellQuote(arg);
-  return line + " 2> simulate.log > /dev/null";
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for "literal" + std::string here.
+  std::string line = "cd ";
+  line += ShellQuote(command.folder.string());
+  line += " && exec";
+  for (const std::string& arg : command.Argv(binary)) {
+    line += ' ';
+    line += ShellQuote(arg);
+  }
+  line += " 2> simulate.log > /dev/null";
+  return line;
 }
 
 }  // namespace overtake::experiments
