@@ -18,6 +18,7 @@
 #include "sim/attempt_outcomes.h"
 #include "sim/run_outputs.h"
 #include "sim/safety_measures.h"
+#include "sim/sumo_options.h"
 #include "sim/sumo_ssm.h"
 #include "sim/settings.h"
 #include "sim/sumo_world.h"
@@ -96,12 +97,14 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   const std::filesystem::path net = BuildNetwork(settings.road, net_dir);
   io::AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
+  const std::vector<std::string> sumo_args = SumoArguments(settings, net, net_dir / "vehicles.add.xml", out);
+
   RunOutputs outputs(out, options.dump_instances, options.dump_every, settings.road.length);
   nlohmann::json m;
   nlohmann::json timing;
   {
-    SumoWorld world(net, net_dir / "vehicles.add.xml", settings, out);
-    ClosedLoop loop(settings, std::move(backend), world, outputs, options.progress);
+    std::unique_ptr<SumoWorld> world = OpenLibsumoWorld(sumo_args, settings);
+    ClosedLoop loop(settings, std::move(backend), *world, outputs, options.progress);
     loop.Run();
     m = RunMetricsJson(loop, settings);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
