@@ -16,6 +16,8 @@ packages=(
   nlohmann-json3-dev     # JSON instances, solutions, metrics
   libcli11-dev           # the overtake command line
   gnuplot-nox            # figures from CSV
+  sumo-tools             # sumolib, plot_trajectories.py: read a run's SUMO outputs (sim.sumo_outputs; tests)
+  python3-matplotlib     # plot_trajectories.py's plots (tests)
   python3                # make run / make bench summaries (tables from JSON and CSV)
 )
 

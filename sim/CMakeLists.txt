@@ -1,10 +1,10 @@
 # The simulation layer, the SUMO side of the closed loop. overtake_sim_core: the parts testable
 # without SUMO (settings from configs, demand, vehicle types, events, collisions, metrics,
-# outputs, the SUMO options). overtake_sim: the SUMO side (network, the world over libsumo,
+# outputs, the SUMO options and run.sumocfg). overtake_sim: the SUMO side (network, the world over libsumo,
 # the closed loop).
 overtake_add_library(overtake_sim_core overtake::sim_core
   SOURCES settings.cc events.cc collisions.cc metrics.cc run_outputs.cc demand.cc vehicle_types.cc
-          safety_measures.cc attempt_outcomes.cc sumo_ssm.cc sumo_options.cc
+          safety_measures.cc attempt_outcomes.cc sumo_ssm.cc sumo_outputs.cc sumo_options.cc
   DEPS overtake::control overtake::config overtake::io nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)

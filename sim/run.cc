@@ -98,6 +98,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   io::AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
   const std::vector<std::string> sumo_args = SumoArguments(settings, net, net_dir / "vehicles.add.xml", out);
+  io::AtomicWriteFile(out / kSumoConfigFileName, SumoConfigXml(sumo_args, out, settings.run.duration));
 
   RunOutputs outputs(out, options.dump_instances, options.dump_every, settings.road.length);
   nlohmann::json m;

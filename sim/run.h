@@ -22,9 +22,10 @@ struct RunSummary {
 };
 
 // Reads the settings from `config` (unknown keys are an error), builds the road into
-// DIR/network, runs SUMO and the CAV controllers, and writes DIR/config.toml, metrics.json,
-// timing.json, events.csv, solves.csv, trajectories.csv. Throws on failure; files already
-// in DIR are only replaced by complete new ones.
+// DIR/network, runs SUMO and the CAV controllers, and writes DIR/config.toml, run.sumocfg,
+// metrics.json, timing.json, events.csv, solves.csv, trajectories.csv (and SUMO's own
+// outputs of sim.sumo_outputs). Throws on failure; files already in DIR are only replaced by
+// complete new ones.
 RunSummary RunSimulation(config::Config& config, const RunOptions& options);
 
 }  // namespace overtake::sim

@@ -1,5 +1,6 @@
 #include "sim/settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "config/choice.h"
@@ -47,6 +48,13 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   run.collision_action = c.String("sim.collision_action", run.collision_action);
   run.progress_interval = c.Number("sim.progress_interval", run.progress_interval);
   run.sumo_ssm = c.Boolean("sim.sumo_ssm", run.sumo_ssm);
+  // Each name once, in the order given; a name that is none of the outputs is a ConfigError
+  // naming the key and listing the options.
+  for (const std::string& name : c.StringList("sim.sumo_outputs", {})) {
+    const SumoOutput output = config::ParseChoice<SumoOutput>(name, "sim.sumo_outputs");
+    if (std::find(run.sumo_outputs.begin(), run.sumo_outputs.end(), output) == run.sumo_outputs.end())
+      run.sumo_outputs.push_back(output);
+  }
 
   TrafficSettings& t = s.traffic;
   t.flow = c.Number("traffic.flow", t.flow);

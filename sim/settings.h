@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "control/settings.h"
+#include "sim/sumo_outputs.h"
 
 namespace overtake::sim {
 
@@ -27,6 +28,7 @@ struct RunSettings {
   std::string collision_action = "remove";  // SUMO --collision.action
   double progress_interval = 5.0;    // wall seconds between progress lines on stderr (0: off)
   bool sumo_ssm = false;             // SUMO's SSM device, HDV emergency warnings (sim/sumo_ssm.h)
+  std::vector<SumoOutput> sumo_outputs;  // SUMO's own output files in the run folder (sim/sumo_outputs.h)
 };
 
 struct TrafficSettings {

@@ -3,6 +3,8 @@
 # and SUMO integration runs (label sumo).
 overtake_add_test(sim_events_metrics_test SOURCES events_metrics_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 overtake_add_test(sim_safety_measures_test SOURCES safety_measures_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
+# The SUMO options of a run, sim.sumo_outputs and run.sumocfg, without SUMO.
+overtake_add_test(sim_sumo_options_test SOURCES sumo_options_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 if(TARGET overtake_sim)
   overtake_add_cli_test(sim_sumo_integration_test SOURCES sumo_integration_test.cc LABELS sumo TIMEOUT 900)
   # Hand-built scenes for the safe profile's mechanisms and a regression run (about 20 s).
@@ -10,4 +12,6 @@ if(TARGET overtake_sim)
                         LIBS overtake::control LABELS sumo TIMEOUT 180)
   # Plan sharing: a follower braking on its leader's plan, two CAVs contending for one stretch (about 5 s).
   overtake_add_cli_test(sim_plan_sharing_scenes_test SOURCES plan_sharing_scenes_test.cc LABELS sumo TIMEOUT 120)
+  # SUMO's own outputs read by sumo-tools, run.sumocfg accepted by sumo (about 10 s).
+  overtake_add_cli_test(sim_sumo_formats_test SOURCES sumo_formats_test.cc LABELS sumo TIMEOUT 180)
 endif()
