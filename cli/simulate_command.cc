@@ -1,6 +1,8 @@
 // overtake simulate --config FILE [--set key=value ...] --out DIR
 //                   [--dump-instances DIR2 [--dump-every N]] [--quiet]
+//                   [--gui [--gui-delay MS] [--screenshot-every S]]
 // One closed-loop SUMO run (docs/simulation.md); prints the metrics.json text on stdout.
+// --gui runs the same loop in sumo-gui (through libtraci instead of libsumo) to watch it.
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -21,6 +23,9 @@ struct SimulateArgs {
   std::string dump_instances;
   int dump_every = 1;
   bool quiet = false;
+  bool gui = false;
+  double gui_delay_ms = sim::GuiOptions().delay_ms;
+  double screenshot_every = 0.0;
 };
 
 int RunSimulate(const SimulateArgs& args) {
@@ -28,11 +33,17 @@ int RunSimulate(const SimulateArgs& args) {
     config::Config config = args.config_file.empty() ? config::Config() : config::Config::FromFile(args.config_file);
     for (const std::string& s : args.sets) config.Set(s);
     if (args.dump_every < 1) throw config::ConfigError("--dump-every: must be >= 1");
+    if (!(args.gui_delay_ms >= 0)) throw config::ConfigError("--gui-delay: expected milliseconds >= 0");
+    if (!(args.screenshot_every >= 0)) throw config::ConfigError("--screenshot-every: expected seconds >= 0");
+    if (!args.gui && args.screenshot_every > 0) throw config::ConfigError("--screenshot-every: needs --gui");
     sim::RunOptions options;
     options.out = args.out;
     options.dump_instances = args.dump_instances;
     options.dump_every = args.dump_every;
     options.progress = !args.quiet;
+    options.gui.on = args.gui;
+    options.gui.delay_ms = args.gui_delay_ms;
+    options.gui.screenshot_every = args.screenshot_every;
     const sim::RunSummary summary = sim::RunSimulation(config, options);
     std::cout << summary.metrics_json << std::flush;
     std::cerr << "simulate: " << summary.simulated_s << " s simulated in " << summary.wall_s
@@ -56,6 +67,13 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--dump-instances", args->dump_instances, "Write the MPC instances (overtake-miqp/1) to this folder");
   cmd->add_option("--dump-every", args->dump_every, "With --dump-instances: every N-th instance (default 1)");
   cmd->add_flag("--quiet", args->quiet, "No progress line on stderr");
+  cmd->add_flag("--gui", args->gui,
+                "Watch the run in sumo-gui (the same loop over TraCI; CAVs coloured: sky blue own lane, "
+                "orange oncoming lane, vermillion fallback)");
+  cmd->add_option("--gui-delay", args->gui_delay_ms,
+                  "With --gui: wall milliseconds between steps (default 100: real time at 0.1 s steps)");
+  cmd->add_option("--screenshot-every", args->screenshot_every,
+                  "With --gui: a screenshot every S simulated seconds into DIR/gui/");
   cmd->callback([args] { std::exit(RunSimulate(*args)); });
 }
 

@@ -18,6 +18,8 @@ packages=(
   gnuplot-nox            # figures from CSV
   sumo-tools             # sumolib, plot_trajectories.py: read a run's SUMO outputs (sim.sumo_outputs; tests)
   python3-matplotlib     # plot_trajectories.py's plots (tests)
+  xvfb                   # a virtual X display for the --gui test (xvfb-run)
+  imagemagick            # reads the --gui test's screenshots (identify, convert)
   python3                # make run / make bench summaries (tables from JSON and CSV)
 )
 

@@ -103,6 +103,9 @@ void ClosedLoop::Actuate(const control::VehicleState& cav, const control::Decisi
     world_.HoldOpposite(cav.id, ctl.period + settings_.run.step);
   }
   ramps_[cav.id] = SpeedRamp{cav.speed, d.target_speed, 0, period_steps_};
+  world_.ShowCav(cav.id, d.fallback != control::FallbackKind::kNone ? CavShown::kFallback
+                         : d.target_lane == formulation::kOncomingLane ? CavShown::kOncomingLane
+                                                                       : CavShown::kOwnLane);
 }
 
 void ClosedLoop::Step(long k) {

@@ -11,6 +11,7 @@
 
 #include "sim/choices.h"
 #include "sim/closed_loop.h"
+#include "sim/gui_settings.h"
 #include "sim/network.h"
 #include "io/atomic_file.h"
 #include "io/csv.h"
@@ -104,12 +105,20 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   nlohmann::json m;
   nlohmann::json timing;
   {
-    std::unique_ptr<SumoWorld> world = OpenLibsumoWorld(sumo_args, settings);
+    std::unique_ptr<SumoWorld> world = OpenSumoWorld(sumo_args, settings, options.gui, out);
     ClosedLoop loop(settings, std::move(backend), *world, outputs, options.progress);
-    loop.Run();
+    try {
+      loop.Run();
+    } catch (const std::exception& e) {
+      // In a --gui run a failing TraCI call most often means that the window was closed.
+      if (!options.gui.on) throw;
+      throw std::runtime_error(std::string("--gui: the run stopped: ") + e.what() +
+                               " (was the sumo-gui window closed? its output: " + (out / kGuiLogFileName).string() + ")");
+    }
     m = RunMetricsJson(loop, settings);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     timing = loop.metrics().TimingJson(wall_s, settings.run.duration);
+    if (options.gui.on) timing["gui"] = true;  // wall time and real-time factor include drawing
   }  // SUMO is closed here: its own output files are complete.
   if (settings.run.sumo_ssm) AddSumoCrossCheck(out, settings, m);
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/config.h"
+#include "sim/sumo_world.h"
 
 namespace overtake::sim {
 
@@ -13,6 +14,7 @@ struct RunOptions {
   std::filesystem::path dump_instances; // folder for overtake-miqp/1 instances ("" = none)
   int dump_every = 1;                   // dump every N-th solve
   bool progress = true;                 // progress line on stderr
+  GuiOptions gui;                       // --gui: the same loop driving sumo-gui (sim/sumo_world.h)
 };
 
 struct RunSummary {

@@ -2,8 +2,8 @@
 // in this process) and libtraci (a SUMO or sumo-gui process over a socket) have the same
 // classes and functions, in namespaces libsumo and libtraci. The two bindings' headers cannot
 // both be included in one translation unit (libtraci.h defines LIBTRACI and then reuses
-// libsumo's headers), so this template is instantiated once per binding, in its own file:
-// sim/libsumo_world.cc with `Api` naming libsumo's classes. Include it after
+// libsumo's headers), so this template is instantiated in two files: sim/libsumo_world.cc with
+// `Api` naming libsumo's classes, sim/traci_world.cc with libtraci's. Include it after
 // <libsumo/libsumo.h> or <libsumo/libtraci.h>.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The SUMO options of one run, built in one place: the world starts SUMO with the list, and
-// run.sumocfg records it, so that `sumo-gui -c RUN/run.sumocfg` opens the run's road with the
-// run's settings.
+// The SUMO options of one run, built in one place: the in-process world (libsumo) and the
+// sumo-gui world (libtraci) start SUMO with the same list, and run.sumocfg records it, so that
+// `sumo-gui -c RUN/run.sumocfg` opens the run's road with the run's settings.
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,7 @@
 // The only part of the project that talks to SUMO: vehicles, positions, speeds, lanes,
-// commands. Everything else works on control::Scene. An interface, implemented once over the
-// TraCI API (sim/sumo_api_world.h) for SUMO in this process (libsumo).
+// commands. Everything else works on control::Scene. Two implementations of one interface,
+// the same code over the same API (sim/sumo_api_world.h): SUMO in this process (libsumo),
+// or a sumo-gui process driven over TraCI (libtraci) to watch a run.
 #pragma once
 
 #include <filesystem>
@@ -17,6 +18,9 @@ namespace overtake::sim {
 struct SumoCollision {
   std::string collider, victim, type;
 };
+
+// What the GUI shows of a CAV's last decision, by its colour (sim/cav_colours.h).
+enum class CavShown { kOwnLane, kOncomingLane, kFallback };
 
 class SumoWorld {
  public:
@@ -50,13 +54,34 @@ class SumoWorld {
   // arithmetic gives NaN in some states (maximumSafeStopSpeedEuler assertion, SIGABRT).
   // Lane-change mode 0 discards that evaluation's result anyway.
   virtual void HoldOpposite(const std::string& id, double duration) = 0;
+  // Shows a CAV's state in the GUI; nothing without one (the simulation is the same).
+  virtual void ShowCav(const std::string& /*id*/, CavShown /*state*/) {}
 
   virtual bool IsCav(const std::string& id) const = 0;
+};
+
+// `overtake simulate --gui`: how the sumo-gui window runs.
+struct GuiOptions {
+  bool on = false;                  // drive sumo-gui over TraCI instead of libsumo in process
+  std::string binary = "sumo-gui";  // the GUI program (found on PATH)
+  double delay_ms = 100.0;          // sumo-gui --delay: wall ms between steps (100: real time at 0.1 s steps)
+  double screenshot_every = 0.0;    // simulated s between screenshots into RUN/gui/ (0: none)
 };
 
 // SUMO in this process through libsumo (libsumo is one simulation per process), started with
 // `arguments` (sim/sumo_options.h). Throws libsumo's exception when SUMO cannot load them.
 std::unique_ptr<SumoWorld> OpenLibsumoWorld(const std::vector<std::string>& arguments,
                                             const SimulationSettings& settings);
+// A sumo-gui process started with `arguments` plus the GUI's own options, its output in
+// `run_dir`/sumo-gui.log, driven through libtraci. Throws std::runtime_error when it does not
+// come up, e.g. without an X display.
+std::unique_ptr<SumoWorld> OpenGuiWorld(const std::vector<std::string>& arguments, const SimulationSettings& settings,
+                                        const GuiOptions& gui, const std::filesystem::path& run_dir);
+
+inline std::unique_ptr<SumoWorld> OpenSumoWorld(const std::vector<std::string>& arguments,
+                                                const SimulationSettings& settings, const GuiOptions& gui,
+                                                const std::filesystem::path& run_dir) {
+  return gui.on ? OpenGuiWorld(arguments, settings, gui, run_dir) : OpenLibsumoWorld(arguments, settings);
+}
 
 }  // namespace overtake::sim

@@ -14,4 +14,7 @@ if(TARGET overtake_sim)
   overtake_add_cli_test(sim_plan_sharing_scenes_test SOURCES plan_sharing_scenes_test.cc LABELS sumo TIMEOUT 120)
   # SUMO's own outputs read by sumo-tools, run.sumocfg accepted by sumo (about 10 s).
   overtake_add_cli_test(sim_sumo_formats_test SOURCES sumo_formats_test.cc LABELS sumo TIMEOUT 180)
+  # --gui under Xvfb: screenshots and the same metrics as in process (label gui; skips without
+  # xvfb-run, sumo-gui or ImageMagick).
+  overtake_add_cli_test(sim_gui_test SOURCES gui_test.cc LABELS gui TIMEOUT 300)
 endif()

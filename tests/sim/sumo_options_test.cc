@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/config.h"
+#include "sim/gui_settings.h"
 #include "sim/settings.h"
 #include "sim/sumo_options.h"
 #include "sim/sumo_outputs.h"
@@ -108,6 +109,21 @@ TEST(SumoConfig, RelativeRunFolderAndEscaping) {
 TEST(SumoConfig, RejectsWhatIsNotANameValuePair) {
   EXPECT_THROW(SumoConfigXml({"--net-file"}, "r", 1), std::invalid_argument);
   EXPECT_THROW(SumoConfigXml({"-n", "net.xml"}, "r", 1), std::invalid_argument);
+}
+
+TEST(GuiSettings, SumoGuiStartsAtOnceOnTheRunsView) {
+  GuiOptions gui;
+  gui.delay_ms = 0;
+  const auto args = GuiArguments(gui, 40123, "run/gui-settings.xml");
+  EXPECT_EQ(Value(args, "--remote-port"), "40123");
+  EXPECT_EQ(Value(args, "--start"), "true");
+  EXPECT_EQ(Value(args, "--quit-on-end"), "true");
+  EXPECT_EQ(Value(args, "--delay"), "0");
+  EXPECT_EQ(Value(args, "--gui-settings-file"), "run/gui-settings.xml");
+  EXPECT_EQ(Value(GuiArguments(GuiOptions(), 1, "g.xml"), "--delay"), "100");  // real time at 0.1 s steps
+  const std::string xml = GuiSettingsXml();
+  EXPECT_NE(xml.find("vehicle_exaggeration=\"8\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("widthExaggeration=\"6\""), std::string::npos) << xml;
 }
 
 }  // namespace
