@@ -9,7 +9,7 @@ packages=(
   libsuitesparse-dev     # sparse factorizations
   coinor-libipopt-dev    # Ipopt: relaxation of the big-M MIQP (ipopt-round)
   libnlopt-cxx-dev       # NLopt SLSQP: relaxation of the big-M MIQP (nlopt-round)
-  sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation
+  sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation; libtracicpp + sumo-gui: --gui
   libbenchmark-dev       # Google Benchmark: latency suite
   libgtest-dev libgmock-dev  # GoogleTest: tests
   libtomlplusplus-dev    # TOML configs
