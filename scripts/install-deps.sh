@@ -10,13 +10,17 @@ packages=(
   libsuitesparse-dev     # sparse factorizations
   coinor-libipopt-dev    # Ipopt: relaxation of the big-M MIQP (ipopt-round)
   libnlopt-cxx-dev       # NLopt SLSQP: relaxation of the big-M MIQP (nlopt-round)
-  sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation
+  sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation; libtracicpp + sumo-gui: --gui
   libbenchmark-dev       # Google Benchmark: latency suite
   libgtest-dev libgmock-dev  # GoogleTest: tests
   libtomlplusplus-dev    # TOML configs
   nlohmann-json3-dev     # JSON instances, solutions, metrics
   libcli11-dev           # the overtake command line
   gnuplot-nox            # figures from CSV
+  sumo-tools             # sumolib, plot_trajectories.py: read a run's SUMO outputs (sim.sumo_outputs; tests)
+  python3-matplotlib     # plot_trajectories.py's plots (tests)
+  xvfb                   # a virtual X display for the --gui test (xvfb-run)
+  imagemagick            # reads the --gui test's screenshots (identify, convert)
   python3                # make run / make bench summaries (tables from JSON and CSV)
   parallel               # GNU parallel: `overtake sweep --executor parallel`, here or over ssh
   slurm-wlm munge        # Slurm (sbatch) and its authentication: `--executor slurm --submit`, the slurm test

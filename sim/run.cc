@@ -11,6 +11,7 @@
 
 #include "sim/choices.h"
 #include "sim/closed_loop.h"
+#include "sim/gui_settings.h"
 #include "sim/network.h"
 #include "io/atomic_file.h"
 #include "io/csv.h"
@@ -18,6 +19,7 @@
 #include "sim/attempt_outcomes.h"
 #include "sim/run_outputs.h"
 #include "sim/safety_measures.h"
+#include "sim/sumo_options.h"
 #include "sim/sumo_ssm.h"
 #include "sim/settings.h"
 #include "sim/sumo_world.h"
@@ -96,16 +98,27 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   const std::filesystem::path net = BuildNetwork(settings.road, net_dir);
   io::AtomicWriteFile(net_dir / "vehicles.add.xml", VehicleTypesXml(settings));
 
+  const std::vector<std::string> sumo_args = SumoArguments(settings, net, net_dir / "vehicles.add.xml", out);
+  io::AtomicWriteFile(out / kSumoConfigFileName, SumoConfigXml(sumo_args, out, settings.run.duration));
+
   RunOutputs outputs(out, options.dump_instances, options.dump_every, settings.road.length);
   nlohmann::json m;
   nlohmann::json timing;
   {
-    SumoWorld world(net, net_dir / "vehicles.add.xml", settings, out);
-    ClosedLoop loop(settings, std::move(backend), world, outputs, options.progress);
-    loop.Run();
+    std::unique_ptr<SumoWorld> world = OpenSumoWorld(sumo_args, settings, options.gui, out);
+    ClosedLoop loop(settings, std::move(backend), *world, outputs, options.progress);
+    try {
+      loop.Run();
+    } catch (const std::exception& e) {
+      // In a --gui run a failing TraCI call most often means that the window was closed.
+      if (!options.gui.on) throw;
+      throw std::runtime_error(std::string("--gui: the run stopped: ") + e.what() +
+                               " (was the sumo-gui window closed? its output: " + (out / kGuiLogFileName).string() + ")");
+    }
     m = RunMetricsJson(loop, settings);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     timing = loop.metrics().TimingJson(wall_s, settings.run.duration);
+    if (options.gui.on) timing["gui"] = true;  // wall time and real-time factor include drawing
   }  // SUMO is closed here: its own output files are complete.
   if (settings.run.sumo_ssm) AddSumoCrossCheck(out, settings, m);
 

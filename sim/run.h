@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config/config.h"
+#include "sim/sumo_world.h"
 
 namespace overtake::sim {
 
@@ -13,6 +14,7 @@ struct RunOptions {
   std::filesystem::path dump_instances; // folder for overtake-miqp/1 instances ("" = none)
   int dump_every = 1;                   // dump every N-th solve
   bool progress = true;                 // progress line on stderr
+  GuiOptions gui;                       // --gui: the same loop driving sumo-gui (sim/sumo_world.h)
 };
 
 struct RunSummary {
@@ -22,9 +24,10 @@ struct RunSummary {
 };
 
 // Reads the settings from `config` (unknown keys are an error), builds the road into
-// DIR/network, runs SUMO and the CAV controllers, and writes DIR/config.toml, metrics.json,
-// timing.json, events.csv, solves.csv, trajectories.csv. Throws on failure; files already
-// in DIR are only replaced by complete new ones.
+// DIR/network, runs SUMO and the CAV controllers, and writes DIR/config.toml, run.sumocfg,
+// metrics.json, timing.json, events.csv, solves.csv, trajectories.csv (and SUMO's own
+// outputs of sim.sumo_outputs). Throws on failure; files already in DIR are only replaced by
+// complete new ones.
 RunSummary RunSimulation(config::Config& config, const RunOptions& options);
 
 }  // namespace overtake::sim
