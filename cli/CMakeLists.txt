@@ -3,11 +3,11 @@
 if(TARGET overtake_sim_core AND NOT TARGET overtake_experiments)
   add_subdirectory(${PROJECT_SOURCE_DIR}/experiments ${PROJECT_BINARY_DIR}/experiments)
 endif()
-set(OVERTAKE_CLI_SOURCES main.cc solve_command.cc backends_command.cc)
+# `overtake` links no SUMO: `overtake simulate` forwards to `overtake-simulate`, the one
+# executable that does (simulate_forwarder.h), so that solve, backends, sweep and report start
+# without loading libsumo's ~200 shared libraries.
+set(OVERTAKE_CLI_SOURCES main.cc solve_command.cc backends_command.cc simulate_forwarder.cc)
 set(OVERTAKE_CLI_LIBS overtake::solver_config CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(TARGET overtake_sim_cli)
-  list(APPEND OVERTAKE_CLI_LIBS overtake_sim_cli)
-endif()
 if(TARGET overtake_experiments)
   list(APPEND OVERTAKE_CLI_SOURCES sweep_command.cc report_command.cc)
   list(APPEND OVERTAKE_CLI_LIBS overtake_experiments)
@@ -26,6 +26,11 @@ target_link_libraries(overtake PRIVATE ${OVERTAKE_CLI_LIBS})
 target_include_directories(overtake PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 if(TARGET overtake_sim_cli)
   target_compile_definitions(overtake PRIVATE OVERTAKE_WITH_SIM)
+  add_executable(overtake-simulate simulate_main.cc)
+  target_link_libraries(overtake-simulate PRIVATE overtake_sim_cli CLI11::CLI11)
+  target_include_directories(overtake-simulate PRIVATE ${PROJECT_SOURCE_DIR})
+  overtake_target_defaults(overtake-simulate)
+  add_dependencies(overtake overtake-simulate)  # `overtake simulate` needs it beside `overtake`
 endif()
 if(TARGET overtake_experiments)
   target_compile_definitions(overtake PRIVATE OVERTAKE_WITH_EXPERIMENTS)

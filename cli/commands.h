@@ -7,7 +7,7 @@ namespace overtake::cli {
 
 void AddSolveCommand(CLI::App& app);
 void AddBackendsCommand(CLI::App& app);
-void AddSimulateCommand(CLI::App& app);  // defined in overtake_sim_cli (sim/CMakeLists.txt)
+void AddSimulateCommand(CLI::App& app);  // in overtake_sim_cli (sim/CMakeLists.txt), run by overtake-simulate
 void AddSweepCommand(CLI::App& app);     // sweep_command.cc, with overtake_experiments
 void AddReportCommand(CLI::App& app);    // report_command.cc, with overtake_experiments
 

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/simulate_forwarder.h"
 #include "cli/version.h"
 
 namespace {
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   overtake::cli::AddSolveCommand(app);
   overtake::cli::AddBackendsCommand(app);
 #ifdef OVERTAKE_WITH_SIM
-  overtake::cli::AddSimulateCommand(app);
+  overtake::cli::AddSimulateForwarder(app);  // runs overtake-simulate, which links SUMO
 #endif
 #ifdef OVERTAKE_WITH_EXPERIMENTS
   overtake::cli::AddSweepCommand(app);
