@@ -86,7 +86,7 @@ Band ShownBand(const SeedStatistics& s) {
 }
 
 const char* BandName(const SeedStatistics& s) {
-  return s.kind == IntervalKind::kWilson ? "95% Wilson interval (pooled over seeds)" : BandName(s.n);
+  return s.kind == IntervalKind::kWilson ? "95% Wilson interval" : BandName(s.n);
 }
 
 const char* BandName(int n) { return n >= kMinSeedsForInterval ? "95% t-interval over seeds" : "min-max over seeds"; }

@@ -46,7 +46,7 @@ struct Band {
   double lo, hi;
 };
 Band ShownBand(const SeedStatistics& s);
-// What ShownBand shows: "95% Wilson interval (pooled over seeds)", "95% t-interval over
+// What ShownBand shows: "95% Wilson interval" (pooled over seeds), "95% t-interval over
 // seeds" or "min-max over seeds".
 const char* BandName(const SeedStatistics& s);
 // For a per-seed metric over n seeds: "95% t-interval over seeds" or "min-max over seeds".

@@ -67,7 +67,7 @@ TEST(PooledProportion, WilsonIntervalOfThePooledRatio) {
   EXPECT_DOUBLE_EQ(s.max, 0.9);
   const Band band = ShownBand(s);  // the Wilson interval, whatever the number of seeds
   EXPECT_DOUBLE_EQ(band.lo, s.lo);
-  EXPECT_STREQ(BandName(s), "95% Wilson interval (pooled over seeds)");
+  EXPECT_STREQ(BandName(s), "95% Wilson interval");
   // All successes: the interval stays inside [0, 1]; no attempts at all: NaN.
   const SeedStatistics all = PooledProportion({5}, {5});
   EXPECT_DOUBLE_EQ(all.hi, 1.0);
