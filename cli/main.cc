@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "cli/exit_codes.h"
+#include "cli/run_app.h"
 #include "cli/simulate_forwarder.h"
 #include "cli/version.h"
 
@@ -33,15 +33,5 @@ int main(int argc, char** argv) {
   overtake::cli::AddSweepCommand(app);
   overtake::cli::AddReportCommand(app);
 #endif
-  // Each subcommand's callback exits with its own code; what reaches the catch is CLI11's.
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // app.exit prints the message (or the help, or the version). --help and --version give
-    // CLI11's success code; every other parse error (unknown flag, missing or invalid value,
-    // a file that does not exist) is a usage error, whatever CLI11's own code (106, 109, ...).
-    const int code = app.exit(e);
-    return code == static_cast<int>(CLI::ExitCodes::Success) ? overtake::cli::kExitOk : overtake::cli::kExitUsage;
-  }
-  return overtake::cli::kExitOk;
+  return overtake::cli::RunApp(app, argc, argv);
 }
