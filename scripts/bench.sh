@@ -13,6 +13,9 @@ echo "== backend latency (data/instances, data/sim-instances/h20 ${extra[*]}) ==
 echo "== QP solver =="
 "$bin/qp_benchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out=out/bench/qp.json --benchmark_out_format=json | tee out/bench/qp.txt | grep -E "median|Benchmark"
+echo "== start-up of whole processes (fork to exit) =="
+"$bin/startup_benchmark" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
+  --benchmark_out=out/bench/startup.json --benchmark_out_format=json | tee out/bench/startup.txt | grep -E "median|Benchmark"
 if [ -x "$bin/rounding_benchmark" ]; then
   echo "== rounding backends against bnb =="
   "$bin/rounding_benchmark" | tee out/bench/rounding.txt | tail -n 20
