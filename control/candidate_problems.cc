@@ -52,8 +52,7 @@ bool OvertakerComing(const Situation& s) {
     if (plan.dir == s.ego.dir || !FitsInstance(plan, in.horizon, in.dt)) continue;
     if (!HasRightOfWay(plan, s.own_claim, s.ego.id)) continue;
     for (int j = 0; j <= in.horizon; ++j) {
-      // Frame::Reference of an opposite-direction body: S(x) + its length.
-      const double z = s.frame.S(plan.x[j]) + plan.length - in.ego.s;
+      const double z = PlannedReference(plan, s.frame, j) - in.ego.s;
       if (PresentIn(plan, s.frame, formulation::kOwnLane, j) && z >= 0 && z <= reach) return true;
     }
   }

@@ -16,6 +16,14 @@ int LaneInFrame(const Frame& frame, int physical_lane) { return physical_lane ==
 
 }  // namespace
 
+double PlannedReference(const SharedPlan& plan, const Frame& frame, int j) {
+  VehicleState at;
+  at.dir = plan.dir;
+  at.x = plan.x[j];
+  at.length = plan.length;
+  return frame.Reference(at);
+}
+
 bool PresentIn(const SharedPlan& plan, const Frame& frame, int lane, int j) {
   if (LaneInFrame(frame, plan.lane[j]) == lane) return true;
   return j < plan.Horizon() && LaneInFrame(frame, plan.lane[j + 1]) == lane;
@@ -28,11 +36,10 @@ std::optional<formulation::Vehicle> PlannedVehicle(const SharedPlan& plan, const
   v.lane = lane;
   v.length = plan.length;
   bool visits = false;
-  const double to_front = plan.dir == frame.dir ? 0.0 : plan.length;  // Frame::Reference
   for (int j = 0; j <= in.horizon; ++j) {
     const bool present = PresentIn(plan, frame, lane, j);
     visits |= present;
-    v.s.push_back(present ? frame.S(plan.x[j]) + to_front : InertPosition(in));
+    v.s.push_back(present ? PlannedReference(plan, frame, j) : InertPosition(in));
     v.v.push_back(plan.speed[j]);
   }
   if (!visits) return std::nullopt;

@@ -29,6 +29,10 @@ using PlanMap = std::map<std::string, SharedPlan>;
 // that its steps are the instance's.
 bool FitsInstance(const SharedPlan& plan, int horizon, double dt);
 
+// Frame::Reference of the sender at step j: its front bumper in `frame`, plus its length when
+// it travels against the frame's direction (its front then faces the frame's owner).
+double PlannedReference(const SharedPlan& plan, const Frame& frame, int j);
+
 // True when the sender is in `lane` (of `frame`) at step j (0 <= j <= H), by the rule above.
 bool PresentIn(const SharedPlan& plan, const Frame& frame, int lane, int j);
 

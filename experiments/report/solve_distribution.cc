@@ -11,6 +11,7 @@
 #include "experiments/report/gnuplot.h"
 #include "experiments/report/paper_reference.h"
 #include "experiments/report/seed_aggregation.h"
+#include "experiments/sweep/grid.h"
 #include "io/atomic_file.h"
 #include "io/number_text.h"
 
@@ -45,16 +46,15 @@ std::vector<double> ReadSolveTimes(const fs::path& csv) {
   return out;
 }
 
-// The series of a row: its grid values but the seed and the x axis (SeriesTitle).
-std::string SeriesOf(const SweepRow& row) {
+// The series of a row: its grid values but the seed and the x axis (SeriesTitle); `labels`:
+// AxisLabels of the grid without the seed axis.
+std::string SeriesOf(const SweepRow& row, const std::vector<std::string>& labels) {
   std::vector<Assignment> values;
   for (const Assignment& a : row.point.values)
     if (a.key != kSeedKey) values.push_back(a);
   std::size_t x = values.size();
   for (std::size_t k = 0; k < values.size(); ++k)
     if (values[k].key == "traffic.flow" || values[k].key == "traffic.penetration") x = k;
-  std::vector<std::string> labels;
-  for (const Assignment& a : values) labels.push_back(a.key.substr(a.key.find('.') + 1));
   const std::string title = SeriesTitle(values, x, labels);
   return title.empty() ? "all runs" : title;
 }
@@ -75,10 +75,14 @@ std::vector<SolveQuantiles> DrawSolveDistribution(const fs::path& sweep_dir, con
                                                   std::vector<Figure>* figures, std::vector<std::string>* problems) {
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> times;
+  std::vector<GridAxis> axes;
+  for (const GridAxis& a : table.grid)
+    if (a.key != kSeedKey) axes.push_back(a);
+  const std::vector<std::string> labels = AxisLabels(axes);
   for (const SweepRow& row : table.rows) {
     std::vector<double> t = ReadSolveTimes(sweep_dir / "runs" / row.point.id / "solves.csv");
     if (t.empty()) continue;
-    const std::string series = SeriesOf(row);
+    const std::string series = SeriesOf(row, labels);
     if (!times.count(series)) order.push_back(series);
     std::vector<double>& all = times[series];
     all.insert(all.end(), t.begin(), t.end());
