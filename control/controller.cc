@@ -80,7 +80,9 @@ formulation::Plan ShiftPlan(const formulation::Plan& plan) {
 Controller::Controller(std::unique_ptr<solvers::Backend> backend, ControlSettings settings, CavSettings cav)
     : backend_(std::move(backend)), settings_(settings), cav_(cav) {}
 
-solvers::Solution Controller::Solve(const std::string& cav, const formulation::Instance& instance) {
+solvers::Solution Controller::Solve(const std::string& cav, std::string_view problem,
+                                    const formulation::Instance& instance) {
+  if (observer_) observer_(cav, problem, instance);
   solvers::SolveOptions options;
   options.time_limit_ms = settings_.time_limit_ms;
   formulation::Plan warm;
@@ -109,7 +111,7 @@ bool Planned(const solvers::Solution& s) { return solvers::HasPlan(s.status) && 
 }  // namespace
 
 Decision Controller::Decide(const std::string& cav, const formulation::Instance& instance) {
-  solvers::Solution solution = Solve(cav, instance);
+  solvers::Solution solution = Solve(cav, "paper", instance);
   if (Planned(solution)) return Apply(cav, std::move(solution), PlanKind::kPaper);
   return Fallback(cav, instance, std::move(solution));
 }
@@ -125,6 +127,7 @@ Decision Controller::Fallback(const std::string& cav, const formulation::Instanc
     relaxed.margins.velocity *= settings_.fallback_margin_scale;
     relaxed.margins.accel *= settings_.fallback_margin_scale;
     relaxed.margins.lane *= settings_.fallback_margin_scale;
+    if (observer_) observer_(cav, "relaxed", relaxed);
     solvers::SolveOptions cold;
     cold.time_limit_ms = settings_.time_limit_ms;
     solvers::Solution second = backend_->Solve(relaxed, cold);
@@ -157,8 +160,8 @@ Decision Controller::Decide(const std::string& cav, const Situation& situation) 
 
 Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   std::vector<double> times;
-  auto solve = [&](const formulation::Instance& instance) {
-    solvers::Solution solution = Solve(cav, instance);
+  auto solve = [&](std::string_view problem, const formulation::Instance& instance) {
+    solvers::Solution solution = Solve(cav, problem, instance);
     times.push_back(solution.solve_time_ms);
     return solution;
   };
@@ -166,20 +169,20 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   PlanKind kind = PlanKind::kNone;
   if (s.instance.ego.lane == formulation::kOwnLane) {
     const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_, cav_);
-    solvers::Solution stay = solve(problems.stay);
+    solvers::Solution stay = solve("stay", problems.stay);
     if (problems.pass) {
-      solvers::Solution pass = solve(*problems.pass);
+      solvers::Solution pass = solve("pass", *problems.pass);
       if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
         chosen = std::move(pass), kind = PlanKind::kPass;
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
-    solvers::Solution committed = solve(CommittedProblem(s, settings_, cav_));
+    solvers::Solution committed = solve("committed", CommittedProblem(s, settings_, cav_));
     if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
   }
   solvers::Solution paper;
   if (!chosen) {
-    paper = solve(s.instance);
+    paper = solve("paper", s.instance);
     if (Planned(paper)) chosen = std::move(paper), kind = PlanKind::kPaper;
   }
   Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, s.instance, std::move(paper));

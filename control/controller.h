@@ -2,6 +2,7 @@
 // (shifted one step, it is the next period's warm start). The sim loop only calls Decide.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -81,9 +82,18 @@ class Controller {
 
   std::string_view backend_name() const { return backend_->name(); }
 
+  // Called before every backend solve with the CAV, the problem's name ("paper", "stay",
+  // "pass", "committed", or "relaxed" for the fallback's re-solve) and the instance: what
+  // `overtake simulate --dump-instances` writes, so that a dumped set holds every problem the
+  // closed loop really solves.
+  using SolveObserver =
+      std::function<void(const std::string& cav, std::string_view problem, const formulation::Instance& instance)>;
+  void ObserveSolves(SolveObserver observer) { observer_ = std::move(observer); }
+
  private:
-  // Solves `instance` warm-started from the CAV's shifted previous plan when it fits.
-  solvers::Solution Solve(const std::string& cav, const formulation::Instance& instance);
+  // Solves problem `problem` (its name for the observer) warm-started from the CAV's shifted
+  // previous plan when it fits.
+  solvers::Solution Solve(const std::string& cav, std::string_view problem, const formulation::Instance& instance);
   // The decision of a solution with a plan; remembers the plan for the next warm start.
   Decision Apply(const std::string& cav, solvers::Solution solution, PlanKind kind);
   // The two-stage fallback on `instance` after `failed` had no plan.
@@ -94,6 +104,7 @@ class Controller {
   ControlSettings settings_;
   CavSettings cav_;
   std::map<std::string, formulation::Plan> previous_;
+  SolveObserver observer_;
 };
 
 }  // namespace overtake::control

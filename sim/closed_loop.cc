@@ -28,7 +28,12 @@ ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solve
       controller_(std::move(backend), settings.control, settings.cav),
       events_(settings.road.length),
       metrics_(settings.run.warmup, settings.run.duration, settings.run.step),
-      safety_(SafetySettings{settings.run.step}) {}
+      safety_(SafetySettings{settings.run.step}) {
+  if (outputs_.dumping())
+    controller_.ObserveSolves([this](const std::string& cav, std::string_view problem, const formulation::Instance& instance) {
+      outputs_.DumpInstance(period_time_, cav, problem, instance);
+    });
+}
 
 void ClosedLoop::Run() {
   wall_start_ = last_progress_ = std::chrono::steady_clock::now();
@@ -49,6 +54,7 @@ void ClosedLoop::WriteClosedAttempts() {
 }
 
 void ClosedLoop::ControlPeriod(double time) {
+  period_time_ = time;
   perception_.Sense(time, scene_);  // sense, and in cooperative mode share over V2V
   intents_.clear();
   for (int index : control::DecisionOrder(scene_, settings_.road.length)) {

@@ -93,6 +93,7 @@ class ClosedLoop {
   // lane at its next decision had the change refused by SUMO (counted, not corrected).
   std::set<std::string> pending_out_;
   long lane_changes_refused_ = 0;
+  double period_time_ = 0.0;  // the time of the current control period (names dumped instances)
   std::chrono::steady_clock::time_point wall_start_, last_progress_;
 };
 

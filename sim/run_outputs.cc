@@ -53,12 +53,15 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                std::to_string(instance.ego.lane), std::to_string(d.target_lane), io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
                std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield),
                io::CsvNumber(control::PeriodSolveMs(d))});
-  if (!dump_dir_.empty() && solve_count_ % dump_every_ == 0) {
-    std::ostringstream name;
-    name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav.id << ".json";
-    io::AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
-  }
-  ++solve_count_;
+}
+
+void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_view problem,
+                              const formulation::Instance& instance) {
+  if (dump_dir_.empty()) return;
+  if (dump_count_++ % dump_every_ != 0) return;
+  std::ostringstream name;
+  name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav << "_" << problem << ".json";
+  io::AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
 }
 
 void RunOutputs::Trajectories(double time, const control::Scene& scene) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "control/controller.h"
 #include "control/scene.h"
@@ -21,9 +22,13 @@ class RunOutputs {
   RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every, double road_length);
 
   void Attempt(const sim::Attempt& attempt, bool measured, const AttemptSafety& safety);
-  // One controller decision of `cav` at `time` on `instance`, with the backend's name.
+  // One controller decision of `cav` at `time` on `instance` (its paper instance), with the backend's name.
   void Solve(double time, const control::VehicleState& cav, const std::string& backend,
              const formulation::Instance& instance, const control::Decision& decision);
+  // Writes `instance`, problem `problem` of `cav` at `time`, every `dump_every`-th call, as
+  // <dump_dir>/t<time in 0.1 s>_<cav>_<problem>.json; nothing without a dump folder.
+  void DumpInstance(double time, const std::string& cav, std::string_view problem, const formulation::Instance& instance);
+  bool dumping() const { return !dump_dir_.empty(); }
   void Trajectories(double time, const control::Scene& scene);
   // Renames every CSV file into place (until then they are `*.tmp.<pid>`).
   void Commit();
@@ -32,7 +37,7 @@ class RunOutputs {
   io::CsvFile events_, solves_, trajectories_;
   std::filesystem::path dump_dir_;
   int dump_every_;
-  long solve_count_ = 0;
+  long dump_count_ = 0;
   double road_length_;
 };
 

@@ -161,7 +161,6 @@ TEST(SumoClosedLoop, HdvMeanSpeedIsCalibrated) {
 }
 
 TEST(SumoClosedLoop, DumpsInstancesAndFailsCleanlyOnAnUnknownKey) {
-  const fs::path dump = TempRoot() / "dump";
   const nlohmann::json m = Simulate("dumped", With(kScene, {"sim.duration=10",
                                                             R"(traffic.scenario=["cav:ab:50:12"])"}));
   ASSERT_FALSE(m.empty());
@@ -171,17 +170,36 @@ TEST(SumoClosedLoop, DumpsInstancesAndFailsCleanlyOnAnUnknownKey) {
   EXPECT_NE(std::system(cmd.c_str()), 0);
   // The earlier results are untouched.
   EXPECT_EQ(nlohmann::json::parse(ReadFile(TempRoot() / "dumped" / "metrics.json")), m);
-  const std::string dump_cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR +
-                               "/experiments/configs/demo.toml' --out '" + (TempRoot() / "dumped2").string() +
-                               "' --set sim.duration=5 --set sim.warmup=0 --set traffic.flow=0"
-                               " --set 'traffic.scenario=[\"cav:ab:50:12\"]' --dump-instances '" + dump.string() +
-                               "' --dump-every 2 > /dev/null 2>&1";
-  EXPECT_EQ(std::system(dump_cmd.c_str()), 0);
-  int files = 0;
-  for (const auto& e : fs::directory_iterator(dump)) files += e.path().extension() == ".json";
-  const auto solves = ReadCsv(TempRoot() / "dumped2" / "solves.csv");
-  EXPECT_EQ(files, static_cast<int>((solves.size() - 1 + 1) / 2));
-  EXPECT_GT(files, 0);
+  // Every problem the backend solves is dumped, named by its time, CAV and problem; with
+  // --dump-every N every N-th of them. Each dumped file solves with `overtake solve`.
+  auto dump_run = [&](const std::string& name, int every) {
+    const fs::path dir = TempRoot() / (name + "-instances");
+    const std::string cmd = std::string(OVERTAKE_BINARY) + " simulate --quiet --config '" + OVERTAKE_SOURCE_DIR +
+                            "/experiments/configs/demo.toml' --out '" + (TempRoot() / name).string() +
+                            "' --set sim.duration=5 --set sim.warmup=0 --set traffic.flow=0"
+                            " --set 'traffic.scenario=[\"cav:ab:50:12\"]' --dump-instances '" + dir.string() +
+                            "' --dump-every " + std::to_string(every) + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+    return files;
+  };
+  const std::vector<fs::path> all = dump_run("dumped1", 1), half = dump_run("dumped2", 2);
+  EXPECT_EQ(half.size(), (all.size() + 1) / 2);
+  const auto solves = ReadCsv(TempRoot() / "dumped1" / "solves.csv");
+  ASSERT_GT(solves.size(), 1u);
+  EXPECT_GE(all.size(), solves.size() - 1);  // at least one problem per decision
+  std::string solve_cmd = std::string(OVERTAKE_BINARY) + " solve";
+  for (const fs::path& f : all) {
+    const std::string name = f.stem().string();
+    const std::string problem = name.substr(name.rfind('_') + 1);
+    EXPECT_TRUE(problem == "stay" || problem == "pass" || problem == "committed" || problem == "paper" ||
+                problem == "relaxed")
+        << name;
+    solve_cmd += " '" + f.string() + "'";
+  }
+  EXPECT_EQ(std::system((solve_cmd + " > /dev/null").c_str()), 0);
 }
 
 }  // namespace
