@@ -6,15 +6,17 @@
 
 namespace overtake::experiments {
 
+// Output paths are absolute: a figure's script changes gnuplot's folder (`cd`) to read its
+// data, so a path relative to where the report runs would point elsewhere by the SVG copy.
 std::string GnuplotHeader(const std::filesystem::path& png) {
   return "set terminal pngcairo size 900,600 noenhanced font \"sans,11\"\n"
-         "set output " + GnuplotString(png.string()) + "\n"
+         "set output " + GnuplotString(std::filesystem::absolute(png).string()) + "\n"
          "set grid\nset key below\n";
 }
 
 std::string GnuplotSvgCopy(const std::filesystem::path& svg) {
   return "set terminal svg size 900,600 noenhanced font \"sans,11\"\n"
-         "set output " + GnuplotString(svg.string()) + "\nreplot\nunset output\n";
+         "set output " + GnuplotString(std::filesystem::absolute(svg).string()) + "\nreplot\nunset output\n";
 }
 
 std::string GnuplotString(const std::string& text) {

@@ -81,7 +81,15 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
           "they need a grid of cav.mode over traffic.flow or traffic.penetration.\n";
     return md.str();
   }
-  std::vector<std::string> between_fails, unchecked;
+  // Per metric: the points where the order holds, where it does not, and where a mode has no
+  // value (a success ratio without attempts), so that a verdict never rests on unchecked points.
+  struct Order {
+    const char* metric;
+    const char* title;
+    int held = 0;
+    std::vector<std::string> fails, unchecked;
+  };
+  std::vector<Order> orders{{"success_ratio", "success ratio"}, {"attempts_per_cav", "attempts per CAV"}};
   double success_gain = 0, attempt_gain = 0;
   int gains = 0, points = 0;
   for (const auto& [x, modes] : grid.at) {
@@ -89,15 +97,15 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
     const SeedGroup *single = mode("single"), *coop = mode("cooperative"), *global = mode("global");
     if (!single || !coop || !global) continue;
     ++points;
-    for (const char* metric : {"success_ratio", "attempts_per_cav"}) {
-      const double a = Mean(single, metric), b = Mean(coop, metric), c = Mean(global, metric);
-      if (std::isnan(a) || std::isnan(b) || std::isnan(c)) {  // a success ratio without attempts
-        unchecked.push_back(Num(x, "%g") + " (" + metric + ": a mode made no attempts)");
-        continue;
+    for (Order& order : orders) {
+      const double a = Mean(single, order.metric), b = Mean(coop, order.metric), c = Mean(global, order.metric);
+      if (std::isnan(a) || std::isnan(b) || std::isnan(c)) {
+        order.unchecked.push_back(Num(x, "%g"));
+      } else if (Between(a, b, c)) {
+        ++order.held;
+      } else {
+        order.fails.push_back(Num(x, "%g") + " (single " + Num(a) + ", cooperative " + Num(b) + ", global " + Num(c) + ")");
       }
-      if (!Between(a, b, c))
-        between_fails.push_back(Num(x, "%g") + " (" + metric + " single " + Num(Mean(single, metric)) + ", cooperative " +
-                                Num(Mean(coop, metric)) + ", global " + Num(Mean(global, metric)) + ")");
     }
     const double s_single = Mean(single, "successes_per_cav"), s_coop = Mean(coop, "successes_per_cav");
     const double f_single = Mean(single, "attempts_per_cav") - s_single, f_coop = Mean(coop, "attempts_per_cav") - s_coop;
@@ -111,18 +119,24 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
     md << "- The mode claims are not checked: the grid lacks single, cooperative or global.\n";
     return md.str();
   }
-  md << "- At every " << grid.x_key << ", cooperative lies between single and global in success ratio and "
-     << "attempts per CAV: " << Verdict(between_fails.empty());
-  if (!between_fails.empty()) {
-    md << "; not at:";
-    for (const std::string& f : between_fails) md << " " << f << ";";
+  for (const Order& order : orders) {
+    md << "- At every " << grid.x_key << ", cooperative lies between single and global in " << order.title << ": ";
+    if (order.held + order.fails.size() == 0) {
+      md << "**not checked** (at every point a mode made no attempts)\n";
+      continue;
+    }
+    md << Verdict(order.fails.empty()) << " (holds at " << order.held << " of " << points << " points";
+    if (!order.fails.empty()) {
+      md << "; not at:";
+      for (std::size_t k = 0; k < order.fails.size(); ++k) md << (k ? "; " : " ") << order.fails[k];
+    }
+    if (!order.unchecked.empty()) {
+      md << "; not checked at";
+      for (const std::string& f : order.unchecked) md << " " << f;
+      md << ": a mode made no attempts";
+    }
+    md << ")\n";
   }
-  if (!unchecked.empty()) {
-    md << " (not checked at:";
-    for (const std::string& f : unchecked) md << " " << f << ";";
-    md << ")";
-  }
-  md << "\n";
   if (gains == 0) {
     md << "- The gain of cooperative over single is not measured: single has no successes or no failed attempts.\n";
   } else {
