@@ -22,6 +22,7 @@ nlohmann::json SearchStatsToJson(const SearchStats& stats) {
       {"nodes_explored", stats.nodes_explored},
       {"qps_solved", stats.qps_solved},
       {"nodes_inherited", stats.nodes_inherited},
+      {"qp_iterations", stats.qp_iterations},
   };
   if (stats.root_bound && std::isfinite(*stats.root_bound)) out["root_bound"] = *stats.root_bound;
   if (stats.first_incumbent_ms) out["first_incumbent_ms"] = *stats.first_incumbent_ms;

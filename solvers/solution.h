@@ -36,6 +36,8 @@ struct SearchStats {
   std::int64_t qps_solved = 0;       // QP solves: node relaxations and extra bound QPs (bnb), node QPs
                                      // (enum), the relaxation and every polish (rounding)
   std::int64_t nodes_inherited = 0;  // nodes that took their parent's QP optimum without a solve
+  std::int64_t qp_iterations = 0;    // active-set iterations (working-set changes) over those QPs
+                                     // (bnb, enum; 0 for the rounding backends)
   // Lower bound before any branching: the root relaxation (bnb), the least root bound over the
   // searched lane sequences (enum; a bound on the problem only when exact), the relaxation's
   // bound (rounding). None when there was no root QP or it was infeasible.

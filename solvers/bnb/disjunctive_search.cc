@@ -82,8 +82,7 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
     constant += lane_weight_[m] * (model_.PositionConstant() - lane_top_[m]);
   }
   SetRows(j, &option, child.bounds);
-  const qp::QpResult& r = solver_.Solve(model_.problem(), &child.working_set);
-  ++result_.stats.qps_solved;
+  const qp::QpResult& r = SolveQp(&child.working_set);
   SetRows(j, nullptr, parent.bounds);
   q = base_q_;  // a second QP at the same node: it does not count as a node
   if (r.status == qp::QpStatus::kInfeasible) return kInf;
@@ -91,26 +90,52 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
   return Bound(r.objective + constant, child.lanes_used, child.bounds.forced_after);
 }
 
+bool DisjunctiveSearch::Snap(int i, double lo, double hi, double* low, double* high, bool* own_lane) const {
+  *low = kInf, *high = -kInf;
+  *own_lane = false;
+  for (const StepOption& o : options_.options[i]) {
+    if (o.range_low > hi + kPropagationSlack || o.range_high < lo - kPropagationSlack) continue;
+    *low = std::min(*low, std::max(o.range_low, lo));
+    *high = std::max(*high, std::min(o.range_high, hi));
+    *own_lane = *own_lane || o.lane == formulation::kOwnLane;
+  }
+  return *low <= *high + kPropagationSlack;
+}
+
 bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const {
   const int horizon = instance_.horizon;
   b->low[j] = std::max(b->low[j], option.range_low - kPropagationSlack);
   b->high[j] = std::min(b->high[j], option.range_high + kPropagationSlack);
   if (b->low[j] > b->high[j]) return false;
-  b->forced_after = 0;
+  double low = 0.0, high = 0.0;
+  bool own_lane = false;
+  // Forward: s(i) in [L(i-1) + advance_min(i), U(i-1) + advance_max(i)], snapped to the
+  // options of step i.
   for (int i = j + 1; i <= horizon; ++i) {
-    const double reach_low = b->low[i - 1] + options_.advance_min[i];
-    const double reach_high = b->high[i - 1] + options_.advance_max[i];
-    double low = kInf, high = -kInf;
-    bool own_lane = false;
-    for (const StepOption& o : options_.options[i]) {
-      if (o.range_low > reach_high + kPropagationSlack || o.range_high < reach_low - kPropagationSlack) continue;
-      low = std::min(low, std::max(o.range_low, reach_low));
-      high = std::max(high, std::min(o.range_high, reach_high));
-      own_lane = own_lane || o.lane == formulation::kOwnLane;
-    }
-    if (low > high + kPropagationSlack) return false;  // no option qualified
+    if (!Snap(i, std::max(b->low[i], b->low[i - 1] + options_.advance_min[i]),
+              std::min(b->high[i], b->high[i - 1] + options_.advance_max[i]), &low, &high, &own_lane))
+      return false;  // no option qualified
     b->low[i] = std::max(b->low[i], low - kPropagationSlack);
     b->high[i] = std::min(b->high[i], high + kPropagationSlack);
+  }
+  // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
+  // later step's narrow options (the pass problem's place ahead of the leader at H) move the
+  // steps before it (beside the leader: forced into the oncoming lane).
+  b->forced_after = 0;
+  for (int i = horizon - 1; i >= j + 1; --i) {
+    if (!Snap(i, std::max(b->low[i], b->low[i + 1] - options_.advance_max[i + 1]),
+              std::min(b->high[i], b->high[i + 1] - options_.advance_min[i + 1]), &low, &high, &own_lane))
+      return false;
+    b->low[i] = std::max(b->low[i], low - kPropagationSlack);
+    b->high[i] = std::min(b->high[i], high + kPropagationSlack);
+  }
+  if (j >= 1 && j < horizon) {  // the chosen option's own step (step 0 is fixed)
+    b->low[j] = std::max(b->low[j], b->low[j + 1] - options_.advance_max[j + 1]);
+    b->high[j] = std::min(b->high[j], b->high[j + 1] - options_.advance_min[j + 1]);
+    if (b->low[j] > b->high[j] + kPropagationSlack) return false;
+  }
+  for (int i = j + 1; i <= horizon; ++i) {
+    Snap(i, b->low[i], b->high[i], &low, &high, &own_lane);
     b->forced_after += own_lane ? 0 : 1;
   }
   return true;
@@ -157,6 +182,13 @@ bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds&
   return true;
 }
 
+const qp::QpResult& DisjunctiveSearch::SolveQp(const qp::WorkingSet* warm_start) {
+  const qp::QpResult& r = solver_.Solve(model_.problem(), warm_start);
+  ++result_.stats.qps_solved;
+  result_.stats.qp_iterations += r.iterations;
+  return r;
+}
+
 double DisjunctiveSearch::Bound(double qp_objective, int lanes_used, int forced_after) const {
   return qp_objective + model_.constant() + instance_.weights.lane * (lanes_used + forced_after);
 }
@@ -201,9 +233,8 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   const StepOption start{formulation::kOwnLane, -kInf, kInf, -kInf, kInf, instance_.ego.s, instance_.ego.s};
   if (!Narrow(0, start, &root.bounds)) return proven_infeasible("the reachable positions leave every option of some step");
   SetRows(1, nullptr, root.bounds);
-  const qp::QpResult& relaxation = solver_.Solve(model_.problem());
+  const qp::QpResult& relaxation = SolveQp(nullptr);
   ++result_.stats.nodes_explored;
-  ++result_.stats.qps_solved;
   if (relaxation.status == qp::QpStatus::kInfeasible) return proven_infeasible("the root relaxation is infeasible");
   if (relaxation.status != qp::QpStatus::kOptimal) {
     result_.certified = false;
@@ -267,8 +298,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
       c.qp_objective = node.qp_objective;
     } else {
       SetRows(j, &option, c.bounds);
-      const qp::QpResult& r = solver_.Solve(model_.problem(), &node.working_set);
-      ++result_.stats.qps_solved;
+      const qp::QpResult& r = SolveQp(&node.working_set);
       SetRows(j, nullptr, node.bounds);
       if (r.status == qp::QpStatus::kInfeasible) continue;
       if (r.status != qp::QpStatus::kOptimal) {

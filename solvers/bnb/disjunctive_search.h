@@ -80,10 +80,15 @@ class DisjunctiveSearch {
   // Narrows bounds to `option` at step j and propagates them to steps j+1..H; false when
   // some step is left without a reachable option.
   bool Narrow(int j, const StepOption& option, Bounds* bounds) const;
+  // The hull [low, high] of step i's options within [lo, hi] (each option's range clipped to
+  // it), and whether an own-lane option is among them; false when none is.
+  bool Snap(int i, double lo, double hi, double* low, double* high, bool* own_lane) const;
   // Rows of a node at depth j: its option rows at step j (when option != nullptr), and
   // the position bounds of steps j..H.
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
+  // The model's QP from `warm_start` (none: cold), counted in the stats.
+  const qp::QpResult& SolveQp(const qp::WorkingSet* warm_start);
   double Bound(double qp_objective, int lanes_used, int forced_after) const;
   // A second lower bound for a child at depth j that is not yet cut off (see its comment in the .cc):
   // the QP with the Lagrangian lane terms of its undecided steps; -inf when it cannot cut.

@@ -64,6 +64,7 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
   ++stats_->search.nodes_explored;
   const qp::QpResult& root = solver_.Solve(model_.problem());
   ++stats_->search.qps_solved;
+  stats_->search.qp_iterations += root.iterations;
   if (root.status == qp::QpStatus::kInfeasible) return;
   if (root.status != qp::QpStatus::kOptimal) {
     stats_->uncertain = true;
@@ -116,6 +117,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
     } else {
       const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
       ++stats_->search.qps_solved;
+      stats_->search.qp_iterations += r.iterations;
       if (r.status == qp::QpStatus::kOptimal) {
         const Eigen::VectorXd child_x = r.x;
         const qp::WorkingSet child_ws = r.working_set;

@@ -150,6 +150,11 @@ TEST_P(BackendContract, ReportsConsistentSearchStats) {
     ASSERT_TRUE(line.contains("stats"));
     EXPECT_EQ(line["stats"]["nodes_explored"], got.nodes);
     EXPECT_EQ(line["stats"]["qps_solved"], stats.qps_solved);
+    EXPECT_EQ(line["stats"]["qp_iterations"], stats.qp_iterations);
+    // Every solved QP but a warm-started one that held at once takes an iteration.
+    if (GetParam() == "bnb" && stats.qps_solved > 0) {
+      EXPECT_GE(stats.qp_iterations, 1);
+    }
     EXPECT_EQ(line["stats"].contains("rounding"), stats.rounding.has_value());
   }
 }
