@@ -1,6 +1,7 @@
-// Writes the public instance set: `generate_instances [--out DIR] [--count N] [--seed S]`.
-// Instance i is RandomInstance(seed + i) of the kind KindOf(i), so any one file can be
-// regenerated alone; data/instances/README.md gives the distribution.
+// Writes the public instance set: `generate_instances [--out DIR] [--count N] [--seed S] [--kind K]`.
+// Instance i is RandomInstance(seed + i) of the kind KindOf(i), or of kind K for every i
+// (e.g. dense_platoons for data/dense/random), so any one file can be regenerated alone;
+// data/instances/README.md gives the distribution.
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -53,20 +55,36 @@ struct Arguments {
   std::filesystem::path out = "data/instances";
   int count = 130;
   std::uint64_t seed = 20240;
+  std::optional<SceneKind> kind;  // none: the data set's mix, KindOf(i)
 };
+
+std::optional<SceneKind> KindNamed(const std::string& name) {
+  for (SceneKind kind : {SceneKind::kTraffic, SceneKind::kInfeasible, SceneKind::kTwoLeaders,
+                         SceneKind::kDenseOncoming, SceneKind::kDensePlatoons})
+    if (overtake::test_support::ToString(kind) == name) return kind;
+  return std::nullopt;
+}
 
 Arguments Parse(int argc, char** argv) {
   Arguments args;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (i + 1 >= argc) {
-      std::cerr << "usage: generate_instances [--out DIR] [--count N] [--seed S]\n";
+      std::cerr << "usage: generate_instances [--out DIR] [--count N] [--seed S] [--kind K]\n";
       std::exit(2);
     }
     const std::string value = argv[++i];
     if (flag == "--out") args.out = value;
     else if (flag == "--count") args.count = std::stoi(value);
     else if (flag == "--seed") args.seed = std::stoull(value);
+    else if (flag == "--kind") {
+      args.kind = KindNamed(value);
+      if (!args.kind) {
+        std::cerr << "generate_instances: --kind: unknown scene kind '" << value
+                  << "' (expected traffic, infeasible, two_leaders, dense_oncoming or dense_platoons)\n";
+        std::exit(2);
+      }
+    }
     else {
       std::cerr << "generate_instances: unknown flag " << flag << "\n";
       std::exit(2);
@@ -84,7 +102,7 @@ int main(int argc, char** argv) {
   std::map<std::string, int> kinds, vehicles, facts;
   for (int i = 0; i < args.count; ++i) {
     ts::RandomInstanceOptions options;
-    options.kind = KindOf(i);
+    options.kind = args.kind.value_or(KindOf(i));
     options.weights = ts::WeightChoice::kDataSet;
     const overtake::formulation::Instance instance = ts::RandomInstance(args.seed + i, options);
     nlohmann::json json = overtake::formulation::InstanceToJson(instance);

@@ -40,6 +40,7 @@ class SceneDrawer {
       case SceneKind::kInfeasible: Infeasible(); break;
       case SceneKind::kTwoLeaders: TwoLeaders(); break;
       case SceneKind::kDenseOncoming: DenseOncoming(); break;
+      case SceneKind::kDensePlatoons: DensePlatoons(); break;
     }
     if (static_cast<int>(in_.vehicles.size()) > options_.max_vehicles)
       in_.vehicles.resize(std::max(0, options_.max_vehicles));
@@ -197,6 +198,36 @@ class SceneDrawer {
     }
   }
 
+  // A queue in the own lane and a platoon in the oncoming lane, the way dense SUMO traffic
+  // looks: a follower 8-25 m behind; up to 3 leaders in a queue (the first 10-40 m ahead,
+  // then 10-30 m apart) at a common 3-12 m/s ±1, each braking or accelerating at up to
+  // ±1.5 m/s² (stop-and-go); the rest oncoming, the first 60-300 m ahead, then 25-70 m apart
+  // at 8-16 m/s ±1.5, one of them behind the ego. In a sixth of them (by draw) the ego is
+  // mid-overtake beside the queue's last vehicle. Distances are not scaled: a queue is short.
+  void DensePlatoons() {
+    const double v_queue = rng_.Uniform(3.0, 12.0);
+    auto queue_speed = [&] {
+      SpeedProfile speed{.speed = std::max(0.5, v_queue + rng_.Uniform(-1.0, 1.0))};
+      if (rng_.Chance(0.7)) speed.slope = rng_.Uniform(-1.5, 1.5), speed.hold_steps = rng_.Int(2, 8);
+      return speed;
+    };
+    in_.ego.v = Round3(std::min(20.0, v_queue + rng_.Uniform(0.0, 6.0)));
+    double s = in_.ego.s + rng_.Uniform(10.0, 40.0);
+    if (rng_.Chance(1.0 / 6.0)) {
+      in_.ego.lane = kOncomingLane;
+      s = in_.ego.s + rng_.Uniform(-6.0, 6.0);
+    }
+    if (Budget() > 0) Add("own.follow", kOwnLane, in_.ego.s - rng_.Uniform(8.0, 25.0), queue_speed());
+    for (int k = 1; k <= 3 && Budget() > 0; ++k, s += rng_.Uniform(10.0, 30.0))
+      Add("own.lead" + std::to_string(k), kOwnLane, s, queue_speed());
+    const double v_platoon = rng_.Uniform(8.0, 16.0);
+    auto platoon_speed = [&] { return SpeedProfile{.speed = v_platoon + rng_.Uniform(-1.5, 1.5)}; };
+    if (Budget() > 0) Add("onc.behind", kOncomingLane, in_.ego.s - rng_.Uniform(15.0, 80.0), platoon_speed());
+    double q = in_.ego.s + rng_.Uniform(60.0, 300.0);
+    for (int k = 1; Budget() > 0; ++k, q += rng_.Uniform(25.0, 70.0))
+      Add("onc." + std::to_string(k), kOncomingLane, q, platoon_speed());
+  }
+
   Rng rng_;
   std::uint64_t seed_;
   const RandomInstanceOptions& options_;
@@ -217,6 +248,7 @@ std::string_view ToString(SceneKind kind) {
     case SceneKind::kInfeasible: return "infeasible";
     case SceneKind::kTwoLeaders: return "two_leaders";
     case SceneKind::kDenseOncoming: return "dense_oncoming";
+    case SceneKind::kDensePlatoons: return "dense_platoons";
   }
   return "unknown";
 }

@@ -18,6 +18,8 @@ enum class SceneKind {
   kTwoLeaders,      // hard: two slow leaders with a gap, oncoming traffic timed between them,
                     // designed so that a good plan uses two separate oncoming-lane blocks
   kDenseOncoming,   // hard: a platoon of oncoming vehicles with one short window
+  kDensePlatoons,   // dense traffic: max_vehicles (7) vehicles in platoons in both lanes,
+                    // stop-and-go speeds, a follower close behind (DensePlatoons)
 };
 
 // How to pick the objective weights (γ1, γ2, γ3).
