@@ -1,10 +1,10 @@
 # Shared test scenes and the seeded random instance generator (overtake::test_support).
 overtake_add_library(overtake_test_support overtake::test_support
-  SOURCES scenes.cc random_instance.cc random_plan.cc infeasibility.cc
+  SOURCES scenes.cc random_instance.cc random_plan.cc infeasibility.cc scaling_scenes.cc
   DEPS overtake::formulation)
 
 overtake_add_test(test_support_test
-  SOURCES random_instance_test.cc infeasibility_test.cc
+  SOURCES random_instance_test.cc infeasibility_test.cc scaling_scenes_test.cc
   LIBS overtake::test_support
   LABELS unit)
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "formulation/reachable_set.h"
 #include "tests/support/infeasibility.h"
@@ -40,6 +42,7 @@ class SceneDrawer {
       case SceneKind::kInfeasible: Infeasible(); break;
       case SceneKind::kTwoLeaders: TwoLeaders(); break;
       case SceneKind::kDenseOncoming: DenseOncoming(); break;
+      case SceneKind::kCountedTraffic: CountedTraffic(); break;
     }
     if (static_cast<int>(in_.vehicles.size()) > options_.max_vehicles)
       in_.vehicles.resize(std::max(0, options_.max_vehicles));
@@ -72,11 +75,15 @@ class SceneDrawer {
   double Far(double lo, double hi) { return scale_ * rng_.Uniform(lo, hi); }
 
   // Constant speed (60 %) or a linear change of up to ±1.5 m/s² for H_a = 2..8 steps.
+  // kCountedTraffic holds the change for 1-4 s (2..8 steps of 0.5 s) at every Ts, so that one
+  // seed's scene is the same motion whatever the step length.
   SpeedProfile DrawSpeed(double lo, double hi) {
     SpeedProfile speed{.speed = rng_.Uniform(lo, hi)};
     if (!rng_.Chance(0.6)) {
       speed.slope = rng_.Uniform(-1.5, 1.5);
       speed.hold_steps = rng_.Int(2, 8);
+      if (options_.kind == SceneKind::kCountedTraffic)
+        speed.hold_steps = std::max(1, static_cast<int>(std::lround(speed.hold_steps * 0.5 / in_.dt)));
     }
     return speed;
   }
@@ -127,6 +134,61 @@ class SceneDrawer {
     Oncoming(oncoming);
     if (left - leaders - oncoming > 0)
       Add("onc.behind", kOncomingLane, in_.ego.s - Far(20.0, 100.0), DrawSpeed(8.0, 20.0));
+  }
+
+  // Exactly max_vehicles vehicles around the ego, each drawn in turn into one of four places
+  // with the shares of a two-lane road seen from a vehicle that wants to pass, and there
+  // uniformly in a window of the stretch it can reach within 10 s: ahead in the own lane 40 %
+  // (15-250 m ahead, 5-15 m/s), oncoming ahead 35 % (40-600 m ahead, closing in at 8-20 m/s),
+  // behind in the own lane 15 % (15-120 m behind) and oncoming already passed 10 % (20-150 m
+  // behind). A position closer than 15 m to a vehicle of the same lane is drawn again (at most
+  // 100 times); like every distance, windows and gap are scaled with the horizon, and the test
+  // is made before scaling so that a seed draws the same scene at every H Ts. More vehicles
+  // therefore mean denser traffic on the same stretch, not traffic further away, and the draws
+  // of vehicle k do not depend on how many follow: the first n vehicles of a seed's scene are
+  // that seed's scene with n. When the ego is mid-overtake (drawn first), the first vehicle is
+  // the one it is passing.
+  void CountedTraffic() {
+    constexpr double kGap = 15.0;  // m between ŝ(0) of two vehicles of one lane, before scaling
+    const int count = std::max(0, options_.max_vehicles);
+    const bool mid_overtake = rng_.Chance(options_.ego_oncoming_probability);
+    if (mid_overtake) in_.ego.lane = kOncomingLane;
+    std::vector<std::pair<int, double>> placed;  // lane, offset from the ego before scaling
+    // An offset sign * U(lo, hi), drawn again while it is within kGap of a vehicle of `lane`.
+    const auto place = [&](int lane, double sign, double lo, double hi) {
+      const auto taken = [&](double x) {
+        return std::any_of(placed.begin(), placed.end(),
+                           [&](const auto& q) { return q.first == lane && std::abs(q.second - x) < kGap; });
+      };
+      double x = sign * rng_.Uniform(lo, hi);
+      for (int tries = 1; tries < 100 && taken(x); ++tries) x = sign * rng_.Uniform(lo, hi);
+      placed.emplace_back(lane, x);
+      return in_.ego.s + scale_ * x;
+    };
+    int leads = 0, follows = 0, aheads = 0, passeds = 0;
+    for (int k = 0; k < count; ++k) {
+      if (k == 0 && mid_overtake) {
+        const double v = std::max(3.0, in_.ego.v - rng_.Uniform(2.0, 6.0));
+        const double x = rng_.Uniform(-12.0, 8.0);
+        placed.emplace_back(kOwnLane, x / scale_);
+        Add("own.beside", kOwnLane, in_.ego.s + x, {.speed = v});
+        continue;
+      }
+      const double where = rng_.Uniform(0.0, 1.0);
+      if (where < 0.40) {
+        const double s = place(kOwnLane, 1.0, 15.0, 250.0);
+        Add("own.lead" + std::to_string(++leads), kOwnLane, s, DrawSpeed(5.0, 15.0));
+      } else if (where < 0.75) {
+        const double s = place(kOncomingLane, 1.0, 40.0, 600.0);
+        Add("onc." + std::to_string(++aheads), kOncomingLane, s, DrawSpeed(8.0, 20.0));
+      } else if (where < 0.90) {
+        const double s = place(kOwnLane, -1.0, 15.0, 120.0);
+        Add("own.follow" + std::to_string(++follows), kOwnLane, s, DrawSpeed(5.0, 15.0));
+      } else {
+        const double s = place(kOncomingLane, -1.0, 20.0, 150.0);
+        Add("onc.behind" + std::to_string(++passeds), kOncomingLane, s, DrawSpeed(8.0, 20.0));
+      }
+    }
   }
 
   void Infeasible() {
@@ -217,6 +279,7 @@ std::string_view ToString(SceneKind kind) {
     case SceneKind::kInfeasible: return "infeasible";
     case SceneKind::kTwoLeaders: return "two_leaders";
     case SceneKind::kDenseOncoming: return "dense_oncoming";
+    case SceneKind::kCountedTraffic: return "counted_traffic";
   }
   return "unknown";
 }

@@ -18,6 +18,9 @@ enum class SceneKind {
   kTwoLeaders,      // hard: two slow leaders with a gap, oncoming traffic timed between them,
                     // designed so that a good plan uses two separate oncoming-lane blocks
   kDenseOncoming,   // hard: a platoon of oncoming vehicles with one short window
+  kCountedTraffic,  // realistic traffic with exactly max_vehicles vehicles (any number, e.g. 14)
+                    // on the stretch the ego reaches, split over both lanes and directions; the
+                    // first n vehicles of a seed's scene are its scene with n
 };
 
 // How to pick the objective weights (γ1, γ2, γ3).
@@ -31,10 +34,11 @@ enum class WeightChoice {
 struct RandomInstanceOptions {
   int horizon = 20;          // H; distances scale with H (see below), cross-checks use H <= 10
   double dt = 0.5;           // Ts, s
-  int max_vehicles = 7;      // at most this many surrounding vehicles (kTraffic draws 0..max)
+  int max_vehicles = 7;      // at most this many surrounding vehicles (kTraffic draws 0..max,
+                             // kCountedTraffic places exactly this many)
   SceneKind kind = SceneKind::kTraffic;
   WeightChoice weights = WeightChoice::kPaper;
-  double ego_oncoming_probability = 0.15;  // kTraffic: chance that the ego is mid-overtake
+  double ego_oncoming_probability = 0.15;  // kTraffic, kCountedTraffic: chance that the ego is mid-overtake
   // Longitudinal distances are drawn for H Ts = 10 s and multiplied by
   // clamp(H Ts / 10 s, 0.25, 1), so that short horizons still meet their traffic.
   bool scale_distances = true;

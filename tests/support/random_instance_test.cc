@@ -14,7 +14,7 @@ namespace {
 using formulation::kOncomingLane;
 
 const SceneKind kKinds[] = {SceneKind::kTraffic, SceneKind::kInfeasible, SceneKind::kTwoLeaders,
-                            SceneKind::kDenseOncoming};
+                            SceneKind::kDenseOncoming, SceneKind::kCountedTraffic};
 
 TEST(RandomInstanceTest, SameSeedSameInstance) {
   for (SceneKind kind : kKinds) {
@@ -61,6 +61,16 @@ TEST(RandomInstanceTest, WeightChoices) {
   EXPECT_EQ(paper.speed, 1.0);
   EXPECT_EQ(paper.lane, 2.0);
   EXPECT_EQ(paper.smooth, 0.5);
+}
+
+TEST(RandomInstanceTest, CountedTrafficPlacesExactlyMaxVehicles) {
+  for (int count : {0, 1, 5, 14, 30}) {
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      const formulation::Instance in = RandomInstance(seed, {.max_vehicles = count, .kind = SceneKind::kCountedTraffic});
+      EXPECT_NO_THROW(formulation::ValidateInstance(in));
+      EXPECT_EQ(static_cast<int>(in.vehicles.size()), count);
+    }
+  }
 }
 
 TEST(RandomInstanceTest, MaxVehiclesIsRespected) {
