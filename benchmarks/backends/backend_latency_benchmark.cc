@@ -15,12 +15,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/common/bench_support.h"
 #include "formulation/instance_io.h"
 #include "solvers/registry.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using overtake::bench::Percentile;
 using overtake::formulation::Instance;
 
 constexpr double kControlBudgetMs = 500.0;
@@ -63,15 +65,6 @@ void SolveOne(benchmark::State& state, const std::string& backend_name, const In
   state.counters["nodes"] = static_cast<double>(sample.nodes);
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
-
 void PrintSummary() {
   std::printf("\nPer-instance median solve time (ms), distribution over instances\n");
   std::printf("%-12s %-20s %5s %9s %9s %9s %9s %8s %8s %10s %12s\n", "backend", "set", "n", "median", "p90",
@@ -111,15 +104,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--instances=", 0) == 0) dirs.push_back(arg.substr(12));
-    else if (arg.rfind("--backends=", 0) == 0) {
-      backends.clear();
-      std::string list = arg.substr(11);
-      for (std::size_t start = 0, end; start <= list.size(); start = end + 1) {
-        end = list.find(',', start);
-        if (end == std::string::npos) end = list.size();
-        if (end > start) backends.push_back(list.substr(start, end - start));
-      }
-    } else rest.push_back(argv[i]);
+    else if (arg.rfind("--backends=", 0) == 0) backends = overtake::bench::SplitCommaList(arg.substr(11));
+    else rest.push_back(argv[i]);
   }
   static std::vector<InstanceSet> sets;
   for (const auto& d : dirs) sets.push_back(LoadSet(d));

@@ -1,0 +1,33 @@
+// Small helpers shared by the benchmark executables: quantiles of per-instance times and
+// comma-separated flag values.
+#pragma once
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace overtake::bench {
+
+// The q-quantile of v (0 <= q <= 1) by linear interpolation between order statistics:
+// x(lo) + (pos - lo) (x(lo+1) - x(lo)) with pos = q (n - 1), lo = floor(pos); 0 when empty.
+inline double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+// "a,b,,c" -> {"a", "b", "c"}.
+inline std::vector<std::string> SplitCommaList(const std::string& list) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0, end; start <= list.size(); start = end + 1) {
+    end = list.find(',', start);
+    if (end == std::string::npos) end = list.size();
+    if (end > start) out.push_back(list.substr(start, end - start));
+  }
+  return out;
+}
+
+}  // namespace overtake::bench
