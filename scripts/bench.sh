@@ -1,22 +1,46 @@
 #!/usr/bin/env bash
 # make bench: the latency suites. Medians and tails, ratios measured in the same run.
+# BENCH_SUITES picks suites (default: all), e.g. `make bench BENCH_SUITES=scaling`.
 set -euo pipefail
 build_dir=${1:-build}
 bin="$build_dir/bin"
+suites=" ${BENCH_SUITES:-backends qp startup rounding scaling} "
+want() { [[ "$suites" == *" $1 "* ]]; }
 mkdir -p out/bench
 # Extra instance folders (e.g. a fresh --dump-instances folder) can be passed as arguments.
 extra=()
 for dir in "${@:2}"; do extra+=(--instances="$dir"); done
-echo "== backend latency (data/instances, data/sim-instances/h20 ${extra[*]}) =="
-"$bin/backend_latency_benchmark" "${extra[@]}" --benchmark_min_time=0.05 \
-  --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | sed -n '/Per-instance median/,$p'
-echo "== QP solver =="
-"$bin/qp_benchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-  --benchmark_out=out/bench/qp.json --benchmark_out_format=json | tee out/bench/qp.txt | grep -E "median|Benchmark"
-echo "== start-up of whole processes (fork to exit) =="
-"$bin/startup_benchmark" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
-  --benchmark_out=out/bench/startup.json --benchmark_out_format=json | tee out/bench/startup.txt | grep -E "median|Benchmark"
-if [ -x "$bin/rounding_benchmark" ]; then
+if want backends; then
+  echo "== backend latency (data/instances, data/sim-instances/h20 ${extra[*]}) =="
+  "$bin/backend_latency_benchmark" "${extra[@]}" --benchmark_min_time=0.05 \
+    --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | sed -n '/Per-instance median/,$p'
+fi
+if want qp; then
+  echo "== QP solver =="
+  "$bin/qp_benchmark" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_out=out/bench/qp.json --benchmark_out_format=json | tee out/bench/qp.txt | grep -E "median|Benchmark"
+fi
+if want startup; then
+  echo "== start-up of whole processes (fork to exit) =="
+  "$bin/startup_benchmark" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
+    --benchmark_out=out/bench/startup.json --benchmark_out_format=json | tee out/bench/startup.txt | grep -E "median|Benchmark"
+fi
+if want rounding && [ -x "$bin/rounding_benchmark" ]; then
   echo "== rounding backends against bnb =="
   "$bin/rounding_benchmark" | tee out/bench/rounding.txt | tail -n 20
+fi
+if want scaling && [ -x "$bin/scaling_benchmark" ]; then
+  # Every backend over H (Ts scaled, Ts fixed) and over the number of vehicles: 10 seeded scenes
+  # per point, each solved until 0.05 s of solving (at least once), 2 s limit per solve; about
+  # 4-5 minutes on the 2-core machine. Tables, exponents.csv and one figure per axis in
+  # out/bench/scaling/, the figures also in docs/figures/benchmarks/.
+  echo "== scaling over H and the number of vehicles =="
+  start=$SECONDS
+  mkdir -p out/bench/scaling docs/figures/benchmarks
+  "$bin/scaling_benchmark" --benchmark_min_time=0.05 --out=out/bench/scaling \
+    --benchmark_out=out/bench/scaling/benchmark.json --benchmark_out_format=json \
+    > out/bench/scaling/benchmark.txt
+  sed -n '/^== /,$p' out/bench/scaling/benchmark.txt
+  python3 benchmarks/scaling/plot_scaling.py out/bench/scaling | xargs -I{} cp {} docs/figures/benchmarks/
+  echo "(scaling part: $((SECONDS - start)) s)"
 fi
