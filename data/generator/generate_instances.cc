@@ -60,7 +60,7 @@ struct Arguments {
 
 std::optional<SceneKind> KindNamed(const std::string& name) {
   for (SceneKind kind : {SceneKind::kTraffic, SceneKind::kInfeasible, SceneKind::kTwoLeaders,
-                         SceneKind::kDenseOncoming, SceneKind::kDensePlatoons})
+                         SceneKind::kDenseOncoming, SceneKind::kDensePlatoons, SceneKind::kCountedTraffic})
     if (overtake::test_support::ToString(kind) == name) return kind;
   return std::nullopt;
 }
@@ -81,7 +81,7 @@ Arguments Parse(int argc, char** argv) {
       args.kind = KindNamed(value);
       if (!args.kind) {
         std::cerr << "generate_instances: --kind: unknown scene kind '" << value
-                  << "' (expected traffic, infeasible, two_leaders, dense_oncoming or dense_platoons)\n";
+                  << "' (expected traffic, infeasible, two_leaders, dense_oncoming, dense_platoons or counted_traffic)\n";
         std::exit(2);
       }
     }
