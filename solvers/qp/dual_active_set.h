@@ -27,7 +27,8 @@
 
 namespace overtake::qp {
 
-enum class DualStatus { kOptimal, kInfeasible, kIterationLimit };
+// kNumericalError: only the sparse path (sparse_dual_active_set.h), when its KKT factor breaks down.
+enum class DualStatus { kOptimal, kInfeasible, kIterationLimit, kNumericalError };
 
 struct ActiveConstraint {
   ConstraintRef ref;

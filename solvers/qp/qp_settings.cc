@@ -19,3 +19,20 @@ bool QpSettings::IsValid(std::string* why) const {
 }
 
 }  // namespace overtake::qp
+
+namespace overtake::qp {
+
+bool SparseQpSettings::IsValid(std::string* why) const {
+  if (!base.IsValid(why)) return false;
+  auto fail = [why](const char* text) {
+    if (why != nullptr) *why = text;
+    return false;
+  };
+  if (!(regularization > 0.0)) return fail("regularization must be > 0");
+  if (!(refinement_tolerance > 0.0)) return fail("refinement_tolerance must be > 0");
+  if (max_refinement_steps < 1) return fail("max_refinement_steps must be >= 1");
+  if (!(pd_pivot_tolerance > 0.0)) return fail("pd_pivot_tolerance must be > 0");
+  return true;
+}
+
+}  // namespace overtake::qp

@@ -31,3 +31,27 @@ struct QpSettings {
 };
 
 }  // namespace overtake::qp
+
+namespace overtake::qp {
+
+// Settings of the sparse active-set QP solver (sparse_active_set_solver.h): the dense solver's
+// tolerances and limits, plus those of its regularized KKT factor.
+struct SparseQpSettings {
+  QpSettings base;  // tolerances and limits, meant as for the dense solver; dependence is tested as
+                    // |n - N r|_2 <= dependence_tolerance |n|_2 (the part of n outside the working set's span)
+  // δ of the regularized KKT matrix [P N; N' -δI], whose factor is that of M = P + N N'/δ (in units
+  // of the rows squared per unit of P); iterative refinement removes its effect on the answer.
+  double regularization = 1e-7;
+  // Refinement stops when the residual of [P N; N' 0][a; b] = [f; g] is <= refinement_tolerance
+  // times max(1, |f|_inf) in the first block and max(1, |g|_inf) in the second.
+  double refinement_tolerance = 1e-13;
+  // Cap on refinement steps (one solve with the factor each) per KKT solve.
+  int max_refinement_steps = 30;
+  // P is taken as positive definite on the null space of the equalities when every pivot of
+  // P + E'E/δ is >= pd_pivot_tolerance * max(1, max P_ii); otherwise proximal iterations run.
+  double pd_pivot_tolerance = 1e-7;
+
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace overtake::qp
