@@ -7,15 +7,21 @@
 #include <vector>
 
 #include "solvers/configured_backend.h"
+#include "solvers/node_qp/node_qp.h"
 #include "solvers/search_limits.h"
 #include "solvers/settings.h"
 
 namespace overtake::solvers::bnb {
 
 struct BnbSettings {
-  SearchLimits limits;  // time limit, gap tolerances, node limit
+  SearchLimits limits;        // time limit, gap tolerances, node limit
+  QpPath qp = QpPath::kAuto;  // node QP path (node_qp.h): dense, sparse, or by the horizon
 
-  std::vector<SettingField> Fields() { return limits.Fields(); }
+  std::vector<SettingField> Fields() {
+    std::vector<SettingField> fields = limits.Fields();
+    fields.push_back(QpPathField(&qp));
+    return fields;
+  }
   bool IsValid(std::string* why) const { return limits.IsValid(why); }
   double TimeLimitMs() const { return limits.time_limit_ms; }
 };

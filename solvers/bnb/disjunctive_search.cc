@@ -20,24 +20,23 @@ constexpr double kPropagationSlack = 1e-7;
 }  // namespace
 
 DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options,
-                                     const SearchLimits& limits)
+                                     const SearchLimits& limits, QpPath qp)
     : instance_(instance),
       options_(options),
       limits_(limits),
-      model_(instance, kRowsPerStep * instance.horizon) {
+      model_(MakeNodeQp(qp, instance, kRowsPerStep * instance.horizon)) {
   const int horizon = instance.horizon;
   children_.resize(horizon + 1);
   order_.resize(horizon + 1);
   for (int j = 1; j <= horizon; ++j) {
     children_[j].resize(options_.options[j].size());
     order_[j].reserve(options_.options[j].size());
-    const int r = model_.FirstExtraRow() + kRowsPerStep * (j - 1);
-    model_.SetPositionRow(r, j, 0.0, -kInf, kInf);
-    model_.ClearRow(r + 1);
-    model_.ClearRow(r + 2);
+    const int r = kRowsPerStep * (j - 1);
+    model_->SetPositionRow(r, j, 0.0, -kInf, kInf);
+    model_->ClearRow(r + 1);
+    model_->ClearRow(r + 2);
   }
   path_.assign(horizon + 1, -1);
-  base_q_ = model_.problem().q;
   lane_weight_.assign(horizon + 1, 0.0);
   lane_top_.assign(horizon + 1, 0.0);
 }
@@ -48,7 +47,7 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
 // any λ in [0, γ2 / (U(i) - a_i)]
 //   γ2 [s(i) > a_i] >= λ (s(i) - a_i)   on s(i) <= U(i),
 // so min over the node's set of  QP(u) + Σ_i λ_i (s_i(u) - a_i)  is a lower bound too: a
-// linear change of q, no new variable. λ_i is set where the child's optimum sits above a_i
+// linear cost on the positions, no new variable. λ_i is set where the child's optimum sits above a_i
 // (there it gets the oncoming lane for free) and 0 elsewhere.
 double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const Node& child, const Node& parent) {
   const int horizon = instance_.horizon;
@@ -64,7 +63,7 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
         a = std::max(a, std::min(o.range_high, top));
     // No own-lane option in [L(i), U(i)]: the step is forced and already costs γ2 in Bound.
     if (!std::isfinite(a) || !std::isfinite(top) || top - a < 1e-6) continue;
-    const double s = model_.Position(i, child.x);
+    const double s = model_->Position(i, child.x);
     if (s <= a) continue;
     lane_weight_[i] = lane_cost / (top - a);
     lane_top_[i] = a;
@@ -73,19 +72,15 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
   }
   if (!any || optimistic < PruneLevel()) return -kInf;
 
-  // q + Σ_i λ_i α_i with α_i the position row of step i (Ts before step i, Ts/2 at it).
-  Eigen::VectorXd& q = model_.mutable_problem().q;
-  double suffix = 0.0, constant = 0.0;
-  for (int m = horizon; m >= 1; --m) {
-    q(m - 1) = base_q_(m - 1) + instance_.dt * (suffix + lane_weight_[m] / 2.0);
-    suffix += lane_weight_[m];
-    constant += lane_weight_[m] * (model_.PositionConstant() - lane_top_[m]);
-  }
+  // Objective + Σ_i λ_i s(i) (the node QP's position costs), constant -Σ_i λ_i a_i.
+  double constant = 0.0;
+  for (int m = 1; m <= horizon; ++m) constant -= lane_weight_[m] * lane_top_[m];
+  model_->SetPositionCosts(lane_weight_);
   SetRows(j, &option, child.bounds);
-  const qp::QpResult& r = solver_.Solve(model_.problem(), &child.working_set);
+  const NodeQpResult& r = model_->Solve(&child.working_set);
   ++result_.stats.qps_solved;
   SetRows(j, nullptr, parent.bounds);
-  q = base_q_;  // a second QP at the same node: it does not count as a node
+  model_->ClearPositionCosts();  // a second QP at the same node: it does not count as a node
   if (r.status == qp::QpStatus::kInfeasible) return kInf;
   if (r.status != qp::QpStatus::kOptimal) return -kInf;  // no bound from it; the usual one stands
   return Bound(r.objective + constant, child.lanes_used, child.bounds.forced_after);
@@ -118,31 +113,30 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const
 
 void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b) {
   const int horizon = instance_.horizon;
-  const int first = model_.FirstExtraRow();
   if (option != nullptr) {
-    const int r = first + kRowsPerStep * (j - 1);
-    model_.SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
+    const int r = kRowsPerStep * (j - 1);
+    model_->SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
     if (option->lane == formulation::kOncomingLane) {
       const double f = options_.ego_speed_factor;
-      model_.SetPositionRow(r + 1, j, -f, option->low, kInf);
-      model_.SetPositionRow(r + 2, j, f, -kInf, option->high);
+      model_->SetPositionRow(r + 1, j, -f, option->low, kInf);
+      model_->SetPositionRow(r + 2, j, f, -kInf, option->high);
     } else {
-      model_.ClearRow(r + 1);
-      model_.ClearRow(r + 2);
+      model_->ClearRow(r + 1);
+      model_->ClearRow(r + 2);
     }
   }
   for (int i = option != nullptr ? j + 1 : std::max(j, 1); i <= horizon; ++i) {
-    const int r = first + kRowsPerStep * (i - 1);
-    model_.SetPositionRowBounds(r, b.low[i], b.high[i]);
+    const int r = kRowsPerStep * (i - 1);
+    model_->SetPositionRowBounds(r, b.low[i], b.high[i]);
     if (option == nullptr && i == j) {
-      model_.ClearRow(r + 1);
-      model_.ClearRow(r + 2);
+      model_->ClearRow(r + 1);
+      model_->ClearRow(r + 2);
     }
   }
 }
 
 bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds& b, const Eigen::VectorXd& x) const {
-  const double s = model_.Position(j, x);
+  const double s = model_->Position(j, x);
   if (s < std::max(option.s_low, b.low[j]) - kInheritTolerance ||
       s > std::min(option.s_high, b.high[j]) + kInheritTolerance)
     return false;
@@ -151,14 +145,14 @@ bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds&
     if (s - fu < option.low - kInheritTolerance || s + fu > option.high + kInheritTolerance) return false;
   }
   for (int i = j + 1; i <= instance_.horizon; ++i) {
-    const double si = model_.Position(i, x);
+    const double si = model_->Position(i, x);
     if (si < b.low[i] - kInheritTolerance || si > b.high[i] + kInheritTolerance) return false;
   }
   return true;
 }
 
 double DisjunctiveSearch::Bound(double qp_objective, int lanes_used, int forced_after) const {
-  return qp_objective + model_.constant() + instance_.weights.lane * (lanes_used + forced_after);
+  return qp_objective + model_->constant() + instance_.weights.lane * (lanes_used + forced_after);
 }
 
 double DisjunctiveSearch::PruneLevel() const {
@@ -201,7 +195,7 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   const StepOption start{formulation::kOwnLane, -kInf, kInf, -kInf, kInf, instance_.ego.s, instance_.ego.s};
   if (!Narrow(0, start, &root.bounds)) return proven_infeasible("the reachable positions leave every option of some step");
   SetRows(1, nullptr, root.bounds);
-  const qp::QpResult& relaxation = solver_.Solve(model_.problem());
+  const NodeQpResult& relaxation = model_->Solve(nullptr);
   ++result_.stats.nodes_explored;
   ++result_.stats.qps_solved;
   if (relaxation.status == qp::QpStatus::kInfeasible) return proven_infeasible("the root relaxation is infeasible");
@@ -267,7 +261,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
       c.qp_objective = node.qp_objective;
     } else {
       SetRows(j, &option, c.bounds);
-      const qp::QpResult& r = solver_.Solve(model_.problem(), &node.working_set);
+      const NodeQpResult& r = model_->Solve(&node.working_set);
       ++result_.stats.qps_solved;
       SetRows(j, nullptr, node.bounds);
       if (r.status == qp::QpStatus::kInfeasible) continue;

@@ -8,7 +8,8 @@
 //   L(j) = min{ x in ∪ options(j) : x >= L(j-1) + advance_min(j) }.
 // (An ego behind a vehicle it cannot pass stays behind it: no convex hull sees that.) A step
 // whose reachable options are all in the oncoming lane is forced, and costs γ2 in every plan.
-// The node's relaxation is the condensed QP with its option rows and these bounds, and
+// The node's relaxation is the node QP (node_qp.h: dense condensed or sparse states, by the
+// setting `qp`) with its option rows and these bounds, and
 //   bound(node) = QP optimum + constant + γ2 (Σ_{j<=k} D(j) + #{j > k : forced at the node})
 // is a lower bound on every plan below it.
 // Branching is on the earliest undecided step (its options are few, and earlier steps
@@ -19,6 +20,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,9 +30,9 @@
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "solvers/bnb/step_options.h"
-#include "solvers/condensed/condensed_qp.h"
 #include "solvers/deadline.h"
-#include "solvers/qp/active_set_solver.h"
+#include "solvers/node_qp/node_qp.h"
+#include "solvers/qp/qp_result.h"
 #include "solvers/search_limits.h"
 #include "solvers/solution.h"
 
@@ -51,8 +53,10 @@ struct SearchResult {
 
 class DisjunctiveSearch {
  public:
-  // `limits`: gaps and node limit (the deadline given to Run carries the time limit).
-  DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, const SearchLimits& limits);
+  // `limits`: gaps and node limit (the deadline given to Run carries the time limit); `qp`: the
+  // node QP path.
+  DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, const SearchLimits& limits,
+                    QpPath qp = QpPath::kAuto);
 
   // Runs the search; `incumbent` (a feasible plan with its objective) seeds the pruning.
   SearchResult Run(const Deadline& deadline, const formulation::Plan* incumbent, double incumbent_objective);
@@ -94,11 +98,9 @@ class DisjunctiveSearch {
   const formulation::Instance& instance_;
   const StepOptions& options_;
   SearchLimits limits_;
-  CondensedQp model_;
-  qp::ActiveSetSolver solver_;
+  std::unique_ptr<NodeQp> model_;
   std::vector<std::vector<Child>> children_;  // per depth, reused
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
-  Eigen::VectorXd base_q_;                    // the condensed QP's q without lane terms
   std::vector<double> lane_weight_, lane_top_;  // per step: λ_j and a_j of LaneTermBound
   std::vector<int> path_;                     // chosen option per step (index j)
   const Deadline* deadline_ = nullptr;

@@ -12,6 +12,7 @@ std::vector<SettingField> EnumSettings::Fields() {
       {"max_switches", "lane switches allowed per horizon (>= horizon: every sequence, exact)", &max_switches},
   };
   for (SettingField& f : limits.Fields()) fields.push_back(std::move(f));
+  fields.push_back(QpPathField(&qp));
   return fields;
 }
 
@@ -38,7 +39,7 @@ Solution EnumBackend::SolveValidated(const formulation::Instance& instance, cons
     incumbent.plan = *options.warm_start;
     incumbent.objective = formulation::Objective(instance, incumbent.plan);
   }
-  SideSearch search(instance, reachable);
+  SideSearch search(instance, reachable, settings_.qp);
   SideSearchStats stats;
   bool stopped = false;
   for (const std::vector<int>& lanes : LaneSequences(instance.horizon, instance.ego.lane, settings_.max_switches)) {

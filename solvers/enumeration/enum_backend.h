@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solvers/configured_backend.h"
+#include "solvers/node_qp/node_qp.h"
 #include "solvers/search_limits.h"
 #include "solvers/settings.h"
 
@@ -15,6 +16,7 @@ namespace overtake::solvers::enumeration {
 struct EnumSettings {
   int max_switches = 2;  // lane switches allowed per horizon (>= H: all 2^H sequences, exact)
   SearchLimits limits;   // time limit, gap tolerances, node limit (summed over the sequences)
+  QpPath qp = QpPath::kAuto;  // node QP path (node_qp.h): dense, sparse, or by the horizon
 
   std::vector<SettingField> Fields();
   bool IsValid(std::string* why) const;

@@ -10,13 +10,13 @@ constexpr double kPruneSlack = 1e-7;      // reachable-set pruning never drops a
 constexpr double kInheritTolerance = 1e-9;
 }  // namespace
 
-SideSearch::SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable)
+SideSearch::SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable, QpPath qp)
     : instance_(instance),
       reachable_(reachable),
-      model_(instance, instance.horizon * static_cast<int>(instance.vehicles.size())) {}
+      model_(MakeNodeQp(qp, instance, instance.horizon * static_cast<int>(instance.vehicles.size()))) {}
 
 bool SideSearch::Holds(const Side& side, const Eigen::VectorXd& x) const {
-  const double value = model_.Position(side.j, x) + side.coeff * x(side.j - 1);
+  const double value = model_->Position(side.j, x) + side.coeff * x(side.j - 1);
   return value >= side.low - kInheritTolerance && value <= side.high + kInheritTolerance;
 }
 
@@ -40,7 +40,7 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
 
   const int horizon = instance_.horizon;
   const int rows = horizon * static_cast<int>(instance_.vehicles.size());
-  for (int r = 0; r < rows; ++r) model_.ClearRow(model_.FirstExtraRow() + r);
+  for (int r = 0; r < rows; ++r) model_->ClearRow(r);
   open_.clear();
   fixed_rows_ = 0;
   const double f = instance_.EgoSpeedFactor();
@@ -62,7 +62,7 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
     }
   }
   ++stats_->search.nodes_explored;
-  const qp::QpResult& root = solver_.Solve(model_.problem());
+  const NodeQpResult& root = model_->Solve(nullptr);
   ++stats_->search.qps_solved;
   if (root.status == qp::QpStatus::kInfeasible) return;
   if (root.status != qp::QpStatus::kOptimal) {
@@ -70,10 +70,10 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
     return;
   }
   const double objective = root.objective;
-  const double root_bound = objective + model_.constant() + lane_cost_;
+  const double root_bound = objective + model_->constant() + lane_cost_;
   if (!stats_->search.root_bound || root_bound < *stats_->search.root_bound) stats_->search.root_bound = root_bound;
-  if (objective + model_.constant() + lane_cost_ >= PruneLevel()) {
-    stats_->least_open_bound = std::min(stats_->least_open_bound, objective + model_.constant() + lane_cost_);
+  if (objective + model_->constant() + lane_cost_ >= PruneLevel()) {
+    stats_->least_open_bound = std::min(stats_->least_open_bound, objective + model_->constant() + lane_cost_);
     return;
   }
   const Eigen::VectorXd x = root.x;
@@ -82,7 +82,7 @@ void SideSearch::Solve(const std::vector<int>& lanes, const SearchLimits& limits
 }
 
 void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::WorkingSet& working_set, double objective) {
-  const double bound = objective + model_.constant() + lane_cost_;
+  const double bound = objective + model_->constant() + lane_cost_;
   if (bound >= PruneLevel()) {
     stats_->least_open_bound = std::min(stats_->least_open_bound, bound);
     return;
@@ -114,7 +114,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
       ++stats_->search.nodes_inherited;
       Branch(k + 1, x, working_set, objective);
     } else {
-      const qp::QpResult& r = solver_.Solve(model_.problem(), &working_set);
+      const NodeQpResult& r = model_->Solve(&working_set);
       ++stats_->search.qps_solved;
       if (r.status == qp::QpStatus::kOptimal) {
         const Eigen::VectorXd child_x = r.x;
@@ -124,7 +124,7 @@ void SideSearch::Branch(std::size_t k, const Eigen::VectorXd& x, const qp::Worki
         stats_->uncertain = true;
       }
     }
-    model_.ClearRow(model_.FirstExtraRow() + row);
+    model_->ClearRow(row);
   }
 }
 

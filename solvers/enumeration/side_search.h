@@ -5,7 +5,7 @@
 // (f = Ml/v̄ for oncoming p, 0 for own-lane p; Cp = Lp + mp(j)). Sides that the reachable set
 // rules out are dropped first; a pair with one side left becomes a fixed row. The rest are
 // branched on one (step, vehicle) pair at a time, in time order, depth first; the node
-// relaxation is the condensed QP with the rows chosen so far, and a node whose bound
+// relaxation is the node QP (node_qp.h, path by the setting `qp`) with the rows chosen so far, and a node whose bound
 //   QP optimum + constant + γ2 Σ D(j)
 // reaches the incumbent is cut off. This is deliberately independent of the gap structure
 // the `bnb` backend branches on, so that the two exact backends check each other.
@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -21,9 +22,9 @@
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "formulation/reachable_set.h"
-#include "solvers/condensed/condensed_qp.h"
 #include "solvers/deadline.h"
-#include "solvers/qp/active_set_solver.h"
+#include "solvers/node_qp/node_qp.h"
+#include "solvers/qp/qp_result.h"
 #include "solvers/search_limits.h"
 #include "solvers/solution.h"
 
@@ -47,7 +48,8 @@ struct SideSearchStats {
 
 class SideSearch {
  public:
-  SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable);
+  SideSearch(const formulation::Instance& instance, const formulation::ReachableSet& reachable,
+             QpPath qp = QpPath::kAuto);
 
   // Improves `incumbent` with the best plan of lane sequence `lanes` (H values).
   // `limits`: gaps and node limit (stats->search.nodes_explored counts towards it); the deadline
@@ -68,14 +70,13 @@ class SideSearch {
 
   void Branch(std::size_t k, const Eigen::VectorXd& x, const qp::WorkingSet& working_set, double objective);
   bool Holds(const Side& side, const Eigen::VectorXd& x) const;
-  void SetRow(int r, const Side& side) { model_.SetPositionRow(model_.FirstExtraRow() + r, side.j, side.coeff, side.low, side.high); }
+  void SetRow(int r, const Side& side) { model_->SetPositionRow(r, side.j, side.coeff, side.low, side.high); }
   double PruneLevel() const;
   bool LimitReached() const;
 
   const formulation::Instance& instance_;
   const formulation::ReachableSet& reachable_;
-  CondensedQp model_;
-  qp::ActiveSetSolver solver_;
+  std::unique_ptr<NodeQp> model_;
   // Per sequence:
   std::vector<Pair> open_;  // pairs still to branch on
   const std::vector<int>* lanes_ = nullptr;

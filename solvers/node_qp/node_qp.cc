@@ -12,6 +12,11 @@ QpPath ResolveQpPath(QpPath path, int horizon) {
   return horizon >= kSparseFromHorizon ? QpPath::kSparse : QpPath::kDense;
 }
 
+SettingField QpPathField(QpPath* target) {
+  return {"qp", "node QP path: dense (condensed, Eigen) | sparse (states, CHOLMOD) | auto (dense below the crossover horizon)",
+          config::ErasedChoice(target)};
+}
+
 std::unique_ptr<NodeQp> MakeNodeQp(QpPath path, const formulation::Instance& instance, int extra_rows) {
   if (ResolveQpPath(path, instance.horizon) == QpPath::kSparse)
     return std::make_unique<SparseNodeQp>(instance, extra_rows);

@@ -22,6 +22,7 @@
 #include "formulation/condensed_model.h"
 #include "formulation/instance.h"
 #include "solvers/qp/qp_result.h"
+#include "solvers/settings.h"
 
 namespace overtake::solvers {
 
@@ -35,6 +36,9 @@ inline constexpr int kSparseFromHorizon = std::numeric_limits<int>::max();
 
 // kDense or kSparse for `horizon`.
 QpPath ResolveQpPath(QpPath path, int horizon);
+
+// The setting `qp` of a search backend (solver.<backend>.qp = "dense" | "sparse" | "auto").
+SettingField QpPathField(QpPath* target);
 
 struct NodeQpResult {
   qp::QpStatus status = qp::QpStatus::kNumericalError;
