@@ -41,12 +41,13 @@ struct SparseQpSettings {
                     // |n - N r|_2 <= dependence_tolerance |n|_2 (the part of n outside the working set's span)
   // δ of the regularized KKT matrix [P N; N' -δI], whose factor is that of M = P + N N'/δ (in units
   // of the rows squared per unit of P); iterative refinement removes its effect on the answer.
-  double regularization = 1e-7;
+  double regularization = 1e-8;
   // Refinement stops when the residual of [P N; N' 0][a; b] = [f; g] is <= refinement_tolerance
   // times max(1, |f|_inf) in the first block and max(1, |g|_inf) in the second.
   double refinement_tolerance = 1e-13;
-  // Cap on refinement steps (one solve with the factor each) per KKT solve.
-  int max_refinement_steps = 30;
+  // Cap on refinement steps (one solve with the factor each) per KKT solve and δ; past it δ is
+  // divided by 100 for the rest of the QP solve (working_set_kkt.h).
+  int max_refinement_steps = 10;
   // P is taken as positive definite on the null space of the equalities when every pivot of
   // P + E'E/δ is >= pd_pivot_tolerance * max(1, max P_ii); otherwise proximal iterations run.
   double pd_pivot_tolerance = 1e-7;

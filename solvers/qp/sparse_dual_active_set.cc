@@ -39,10 +39,9 @@ bool SparseDualActiveSet::Directions(const SparseConstraintSet& constraints, Wor
   GrowTo(w_, std::max(q, n));
   w_.head(q).setZero();
   if (!kkt.Solve(f_, w_, z_, r_, settings.refinement_tolerance, settings.max_refinement_steps)) return false;
-  // n_p - N r = P z: the part of n_p that the working set does not span.
-  w_.head(n) = f_;
-  for (int k = 0; k < q; ++k) constraints.AddNormal(kkt.active(k), -r_(k), w_);
-  const double outside = w_.head(n).norm();
+  // n_p - N r = P̂ z (to the refinement's residual): the part of n_p the working set does not span.
+  kkt.MultiplyHessian(z_, curvature_);
+  const double outside = curvature_.norm();
   dependent_ = q >= n || outside <= settings.base.dependence_tolerance * f_.norm();
   null_part_ = dependent_ ? 0.0 : constraints.NormalDot(ref, z_);
   if (!dependent_ && !(null_part_ > 0.0)) dependent_ = true, null_part_ = 0.0;  // curvature lost to rounding

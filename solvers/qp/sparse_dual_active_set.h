@@ -62,7 +62,7 @@ class SparseDualActiveSet {
 
   std::vector<bool> equality_;  // per working-set entry
   std::vector<ConstraintRef> seed_;
-  Eigen::VectorXd x_, u_, z_, r_, rhs_, f_, w_, y_;
+  Eigen::VectorXd x_, u_, z_, r_, rhs_, f_, w_, y_, curvature_;
   bool dependent_ = false;
   bool inconsistent_ = false;  // Seed: a dependent equality contradicts the others
   double null_part_ = 0.0;

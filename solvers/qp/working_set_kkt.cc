@@ -13,6 +13,11 @@ bool SamePattern(const std::vector<formulation::SparseEntry>& a, const std::vect
   return true;
 }
 
+// When refinement fails, δ is divided by 100 (down to 1e-12: below, M's entries 1/δ leave too few
+// digits for the O(1) curvature of P in a double).
+constexpr double kDeltaReduction = 1e-2;
+constexpr double kMinDelta = 1e-12;
+
 template <typename T>
 void ResizeIfNeeded(T& v, Eigen::Index size) {
   if (v.size() != size) v.resize(size);
@@ -30,6 +35,7 @@ void WorkingSetKkt::Prepare(const SparseQpProblem& problem, const SparseConstrai
   ResizeIfNeeded(residual_f_, n);
   ResizeIfNeeded(step_, n);
   ResizeIfNeeded(product_, n);
+  ResizeIfNeeded(rhs_, n);
   if (n != n_ || !SamePattern(problem.hessian, analyzed_hessian_)) {
     n_ = n;
     active_.clear();
@@ -90,6 +96,7 @@ bool WorkingSetKkt::Reset(std::span<const ConstraintRef> active) {
     for (int j = 0; j < n_; ++j) ldl_.Add(j, j, rho_ * problem_->ProximalWeight(j));
   // n n' = a a' (the side's sign squares away).
   for (const ConstraintRef ref : active_) AddOuterProduct(ref.index, 1.0 / delta_);
+  PackNormals();
   ++factorizations_;
   return ldl_.Factorize();
 }
@@ -97,6 +104,7 @@ bool WorkingSetKkt::Reset(std::span<const ConstraintRef> active) {
 bool WorkingSetKkt::Append(ConstraintRef ref) {
   active_.push_back(ref);
   if (!Covers(ref.index)) return Reset(active_);  // a new pattern: factorize once with it
+  PushNormal(ref);
   ++modifications_;
   if (ldl_.UpdateDowndate(constraints_->Terms(ref.index), 1.0 / std::sqrt(delta_), true)) return true;
   return Reset(active_);
@@ -105,9 +113,51 @@ bool WorkingSetKkt::Append(ConstraintRef ref) {
 bool WorkingSetKkt::Remove(int k) {
   const ConstraintRef ref = active_[k];
   active_.erase(active_.begin() + k);
+  EraseNormal(k);
   ++modifications_;
   if (ldl_.UpdateDowndate(constraints_->Terms(ref.index), 1.0 / std::sqrt(delta_), false)) return true;
   return Reset(active_);  // the downdate lost definiteness to rounding: start the factor afresh
+}
+
+void WorkingSetKkt::PackNormals() {
+  start_.assign(1, 0);
+  col_.clear();
+  value_.clear();
+  for (const ConstraintRef ref : active_) PushNormal(ref);
+}
+
+void WorkingSetKkt::PushNormal(ConstraintRef ref) {
+  for (const RowTerm& t : constraints_->Terms(ref.index)) {
+    col_.push_back(t.col);
+    value_.push_back(-ref.side * t.value);
+  }
+  start_.push_back(static_cast<int>(col_.size()));
+}
+
+void WorkingSetKkt::EraseNormal(int k) {
+  const int begin = start_[k], end = start_[k + 1], width = end - begin;
+  col_.erase(col_.begin() + begin, col_.begin() + end);
+  value_.erase(value_.begin() + begin, value_.begin() + end);
+  start_.erase(start_.begin() + k + 1);
+  for (std::size_t i = k + 1; i < start_.size(); ++i) start_[i] -= width;
+}
+
+void WorkingSetKkt::AddN(const Eigen::VectorXd& b, Eigen::VectorXd& y) const {
+  const int q = size();
+  for (int k = 0; k < q; ++k) {
+    const double bk = b(k);
+    if (bk == 0.0) continue;
+    for (int i = start_[k]; i < start_[k + 1]; ++i) y(col_[i]) += value_[i] * bk;
+  }
+}
+
+void WorkingSetKkt::MultiplyNt(const Eigen::VectorXd& a, Eigen::VectorXd& t) const {
+  const int q = size();
+  for (int k = 0; k < q; ++k) {
+    double sum = 0.0;
+    for (int i = start_[k]; i < start_[k + 1]; ++i) sum += value_[i] * a(col_[i]);
+    t(k) = sum;
+  }
 }
 
 void WorkingSetKkt::MultiplyHessian(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
@@ -119,38 +169,64 @@ void WorkingSetKkt::MultiplyHessian(const Eigen::VectorXd& x, Eigen::VectorXd& y
 
 bool WorkingSetKkt::Solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd& a,
                           Eigen::VectorXd& b, double tolerance, int max_steps) {
+  for (;;) {
+    if (Refine(f, g, a, b, tolerance, max_steps)) return true;
+    // Contraction δ / (δ + σ) too slow: a nearly dependent working set (σ of the order of δ).
+    // A smaller δ contracts faster, at the price of a factor with larger entries.
+    if (delta_ * kDeltaReduction < kMinDelta) return false;
+    delta_ *= kDeltaReduction;
+    ++delta_reductions_;
+    if (!Reset(active_)) return false;
+  }
+}
+
+bool WorkingSetKkt::Refine(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd& a,
+                           Eigen::VectorXd& b, double tolerance, int max_steps) {
   const int q = size();
+  const Eigen::Index room = std::max<Eigen::Index>(q, n_);
   ResizeIfNeeded(a, n_);
-  if (b.size() < q) b.resize(std::max<Eigen::Index>(q, n_));
-  if (residual_g_.size() < q) residual_g_.resize(std::max<Eigen::Index>(q, n_));
+  if (b.size() < q) b.resize(room);
+  for (Eigen::VectorXd* v : {&residual_g_, &dual_step_})
+    if (v->size() < q) v->resize(room);
   a.setZero();
   b.head(q).setZero();
-  residual_f_ = f;
-  residual_g_.head(q) = g.head(q);
   // Each block against its own data: the x block's residual, divided by P's curvature, is the error
   // in x, so it must not be scaled by the size of x (positions of hundreds of metres).
   const double scale_f = std::max(1.0, f.lpNorm<Eigen::Infinity>());
   const double scale_g = std::max(1.0, q > 0 ? g.head(q).lpNorm<Eigen::Infinity>() : 0.0);
+  residual_f_ = f;
+  residual_g_.head(q) = g.head(q);
+  // The right-hand side of M Δa: ρf + N ρg / δ.
+  rhs_ = residual_f_;
+  dual_step_.head(q) = residual_g_.head(q) / delta_;
+  AddN(dual_step_, rhs_);
   double previous = std::numeric_limits<double>::infinity();
   for (int step = 0; step < max_steps; ++step) {
-    // M Δa = ρf + N ρg / δ,  Δb = (N'Δa - ρg) / δ.
-    step_ = residual_f_;
-    for (int k = 0; k < q; ++k) constraints_->AddNormal(active_[k], residual_g_(k) / delta_, step_);
-    ldl_.Solve(step_);
+    step_ = rhs_;
+    ldl_.Solve(step_);  // Δa
     ++refinement_steps_;
     a += step_;
-    for (int k = 0; k < q; ++k) b(k) += (constraints_->NormalDot(active_[k], step_) - residual_g_(k)) / delta_;
-    // Residuals of K itself.
-    MultiplyHessian(a, product_);
-    residual_f_ = f - product_;
-    for (int k = 0; k < q; ++k) constraints_->AddNormal(active_[k], -b(k), residual_f_);
-    for (int k = 0; k < q; ++k) residual_g_(k) = g(k) - constraints_->NormalDot(active_[k], a);
+    // Δb = (N'Δa - ρg) / δ; then ρg <- ρg - N'Δa (= -δ Δb) and ρf <- ρf - P̂Δa - N Δb.
+    MultiplyNt(step_, dual_step_);
+    for (int k = 0; k < q; ++k) {
+      const double t = dual_step_(k);
+      dual_step_(k) = (t - residual_g_(k)) / delta_;
+      residual_g_(k) -= t;
+    }
+    b.head(q) += dual_step_.head(q);
+    MultiplyHessian(step_, product_);
+    residual_f_ -= product_;
+    product_.setZero();
+    AddN(dual_step_, product_);  // N Δb
+    residual_f_ -= product_;
     const double residual = std::max(residual_f_.lpNorm<Eigen::Infinity>() / scale_f,
                                      q > 0 ? residual_g_.head(q).lpNorm<Eigen::Infinity>() / scale_g : 0.0);
     if (residual <= tolerance) return true;
     // Stalled at the rounding floor of a nearly dependent working set: accept what is there.
-    if (residual > 0.5 * previous) return residual <= 1e3 * tolerance;
+    if (residual > 0.9 * previous) return residual <= 1e3 * tolerance;
     previous = residual;
+    // ρf + N ρg / δ with ρg = -δ Δb:  ρf - N Δb.
+    rhs_ = residual_f_ - product_;
   }
   return false;
 }

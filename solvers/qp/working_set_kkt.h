@@ -45,15 +45,23 @@ class WorkingSetKkt {
   ConstraintRef active(int k) const { return active_[k]; }
 
   // [P̂ N; N' 0] [a; b] = [f; g] (a: n; b and g: their first q = size() entries, b grown if shorter)
-  // by refinement; false when the residual is still above the tolerance after max_steps, or stalls
-  // well above it (an inconsistent, i.e. dependent, working set).
+  // by refinement. When the residual is still above the tolerance after max_steps, or stalls well
+  // above it, δ is divided by 100 and the factor rebuilt (a nearly dependent working set contracts
+  // at δ / (δ + σ)); false when that fails down to δ = 1e-12 (a dependent, inconsistent set).
   bool Solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd& a, Eigen::VectorXd& b,
              double tolerance, int max_steps);
 
-  // Counters since construction: refinement steps (factor solves), factorizations, updates/downdates.
+  // y = P̂ x.
+  void MultiplyHessian(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+
+  // δ in use: the one given to Prepare, or smaller after a refinement that contracted too slowly.
+  double delta() const { return delta_; }
+  // Counters since construction: refinement steps (factor solves), factorizations, updates/downdates,
+  // reductions of δ.
   long long refinement_steps() const { return refinement_steps_; }
   long long factorizations() const { return factorizations_; }
   long long modifications() const { return modifications_; }
+  long long delta_reductions() const { return delta_reductions_; }
 
  private:
   // True when n n' of constraint c lies in the analyzed pattern.
@@ -61,8 +69,18 @@ class WorkingSetKkt {
   // Re-analyzes with the current pattern plus n n' of every live constraint and of P.
   void Reanalyze();
   void AddOuterProduct(int c, double scale);
-  // y = P̂ x.
-  void MultiplyHessian(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  // One run of refinement steps with the current δ.
+  bool Refine(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd& a, Eigen::VectorXd& b,
+              double tolerance, int max_steps);
+  // The normals of the working set, packed: n_k has entries (col_[i], value_[i]) for
+  // start_[k] <= i < start_[k+1] (the side's sign applied), so that N b and N'a are one pass.
+  void PackNormals();
+  void PushNormal(ConstraintRef ref);
+  void EraseNormal(int k);
+  // y += N b(0..q-1).
+  void AddN(const Eigen::VectorXd& b, Eigen::VectorXd& y) const;
+  // t(k) = n_k'a, k < q.
+  void MultiplyNt(const Eigen::VectorXd& a, Eigen::VectorXd& t) const;
 
   const SparseQpProblem* problem_ = nullptr;
   const SparseConstraintSet* constraints_ = nullptr;
@@ -71,8 +89,10 @@ class WorkingSetKkt {
   std::vector<formulation::SparseEntry> analyzed_hessian_;  // P's pattern at the last analysis
   CholmodLdl ldl_;
   std::vector<ConstraintRef> active_;
-  Eigen::VectorXd residual_f_, residual_g_, step_, product_;
-  long long refinement_steps_ = 0, factorizations_ = 0, modifications_ = 0;
+  std::vector<int> start_{0}, col_;
+  std::vector<double> value_;
+  Eigen::VectorXd residual_f_, residual_g_, step_, product_, dual_step_, rhs_;
+  long long refinement_steps_ = 0, factorizations_ = 0, modifications_ = 0, delta_reductions_ = 0;
 };
 
 }  // namespace overtake::qp
