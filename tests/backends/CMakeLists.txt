@@ -18,3 +18,10 @@ overtake_add_test(exact_agreement_test
   LIBS overtake::solvers overtake::test_support
   LABELS crosscheck
   TIMEOUT 900)
+
+# bnb and enum on the dense and the sparse node-QP path: the same answers.
+overtake_add_test(qp_path_agreement_test
+  SOURCES qp_path_agreement_test.cc
+  LIBS overtake::solvers overtake::test_support
+  LABELS unit
+  TIMEOUT 300)
