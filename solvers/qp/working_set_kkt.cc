@@ -151,15 +151,6 @@ void WorkingSetKkt::AddN(const Eigen::VectorXd& b, Eigen::VectorXd& y) const {
   }
 }
 
-void WorkingSetKkt::MultiplyNt(const Eigen::VectorXd& a, Eigen::VectorXd& t) const {
-  const int q = size();
-  for (int k = 0; k < q; ++k) {
-    double sum = 0.0;
-    for (int i = start_[k]; i < start_[k + 1]; ++i) sum += value_[i] * a(col_[i]);
-    t(k) = sum;
-  }
-}
-
 void WorkingSetKkt::MultiplyHessian(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   problem_->MultiplyHessian(x, y);
   if (rho_ == 0.0) return;
@@ -206,18 +197,19 @@ bool WorkingSetKkt::Refine(const Eigen::VectorXd& f, const Eigen::VectorXd& g, E
     ldl_.Solve(step_);  // Δa
     ++refinement_steps_;
     a += step_;
-    // Δb = (N'Δa - ρg) / δ; then ρg <- ρg - N'Δa (= -δ Δb) and ρf <- ρf - P̂Δa - N Δb.
-    MultiplyNt(step_, dual_step_);
-    for (int k = 0; k < q; ++k) {
-      const double t = dual_step_(k);
-      dual_step_(k) = (t - residual_g_(k)) / delta_;
-      residual_g_(k) -= t;
-    }
-    b.head(q) += dual_step_.head(q);
+    // Δb = (N'Δa - ρg) / δ; then ρg <- ρg - N'Δa (= -δ Δb) and ρf <- ρf - P̂Δa - N Δb;
+    // one pass over the packed normals gives N'Δa and N Δb (in product_).
     MultiplyHessian(step_, product_);
     residual_f_ -= product_;
     product_.setZero();
-    AddN(dual_step_, product_);  // N Δb
+    for (int k = 0; k < q; ++k) {
+      double t = 0.0;
+      for (int i = start_[k]; i < start_[k + 1]; ++i) t += value_[i] * step_(col_[i]);
+      const double db = (t - residual_g_(k)) / delta_;
+      residual_g_(k) -= t;
+      b(k) += db;
+      for (int i = start_[k]; i < start_[k + 1]; ++i) product_(col_[i]) += value_[i] * db;
+    }
     residual_f_ -= product_;
     const double residual = std::max(residual_f_.lpNorm<Eigen::Infinity>() / scale_f,
                                      q > 0 ? residual_g_.head(q).lpNorm<Eigen::Infinity>() / scale_g : 0.0);

@@ -73,14 +73,12 @@ class WorkingSetKkt {
   bool Refine(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd& a, Eigen::VectorXd& b,
               double tolerance, int max_steps);
   // The normals of the working set, packed: n_k has entries (col_[i], value_[i]) for
-  // start_[k] <= i < start_[k+1] (the side's sign applied), so that N b and N'a are one pass.
+  // start_[k] <= i < start_[k+1] (the side's sign applied), so that N'a and N b are one pass.
   void PackNormals();
   void PushNormal(ConstraintRef ref);
   void EraseNormal(int k);
   // y += N b(0..q-1).
   void AddN(const Eigen::VectorXd& b, Eigen::VectorXd& y) const;
-  // t(k) = n_k'a, k < q.
-  void MultiplyNt(const Eigen::VectorXd& a, Eigen::VectorXd& t) const;
 
   const SparseQpProblem* problem_ = nullptr;
   const SparseConstraintSet* constraints_ = nullptr;
