@@ -113,5 +113,34 @@ TEST(NodeQpAgreement, DenseAndSparseGiveTheSameSolutions) {
   EXPECT_GE(counts.infeasible, 60);
 }
 
+// A refinement that can never converge sends every node QP to the dense fallback: its answers,
+// and the working sets it translates for the next warm start, are the dense path's.
+TEST(NodeQpAgreement, DenseFallbackOfTheSparsePath) {
+  qp::SparseQpSettings failing;
+  failing.refinement_tolerance = 1e-300;
+  failing.max_refinement_steps = 1;
+  Counts counts;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    test_support::RandomInstanceOptions options;
+    options.horizon = 5 + static_cast<int>(seed % 4) * 5;
+    const formulation::Instance instance = test_support::RandomInstance(seed, options);
+    DenseNodeQp dense(instance, 2);
+    SparseNodeQp sparse(instance, 2, failing);
+    const std::string where = "seed " + std::to_string(seed);
+    const NodeQpResult& root = dense.Solve(nullptr);
+    const qp::WorkingSet dense_ws = root.working_set;
+    const Eigen::VectorXd u = root.x;
+    ExpectSame(root, sparse.Solve(nullptr), true, where + " root", &counts);
+    const qp::WorkingSet sparse_ws = sparse.Solve(nullptr).working_set;
+    EXPECT_EQ(sparse_ws.bounds.size(), 2u * instance.horizon);
+    const int j = 1 + instance.horizon / 2;
+    dense.SetPositionRow(0, j, 0.0, -kInf, dense.Position(j, u) - 3.0);
+    sparse.SetPositionRow(0, j, 0.0, -kInf, dense.Position(j, u) - 3.0);
+    ExpectSame(dense.Solve(&dense_ws), sparse.Solve(&sparse_ws), true, where + " child", &counts);
+    EXPECT_GE(sparse.dense_fallbacks(), 3) << where;
+  }
+  EXPECT_GE(counts.optimal, 60);
+}
+
 }  // namespace
 }  // namespace overtake::solvers
