@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/support/bench_support.h"
 #include "formulation/instance_io.h"
 #include "solvers/registry.h"
 
@@ -41,11 +42,7 @@ std::map<std::string, std::map<std::string, std::vector<Sample>>> g_samples;
 
 InstanceSet LoadSet(const fs::path& dir) {
   InstanceSet set{(dir.parent_path().filename() / dir.filename()).string(), {}};
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) set.instances.push_back(overtake::formulation::ReadInstanceFile(f));
+  for (const auto& f : overtake::bench::JsonFiles(dir)) set.instances.push_back(overtake::formulation::ReadInstanceFile(f));
   return set;
 }
 
@@ -63,14 +60,7 @@ void SolveOne(benchmark::State& state, const std::string& backend_name, const In
   state.counters["nodes"] = static_cast<double>(sample.nodes);
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
+using overtake::bench::Percentile;
 
 void PrintSummary() {
   std::printf("\nPer-instance median solve time (ms), distribution over instances\n");

@@ -26,6 +26,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/support/bench_support.h"
 #include "formulation/instance_io.h"
 #include "solvers/registry.h"
 
@@ -72,10 +73,7 @@ Instance Resample(const Instance& in, int horizon) {
 }
 
 std::vector<Instance> LoadBase(int count) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(fs::path(OVERTAKE_DATA_DIR) / "instances"))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = overtake::bench::JsonFiles(fs::path(OVERTAKE_DATA_DIR) / "instances");
   std::vector<Instance> out;
   // Every k-th file, so that a small count still spans the set.
   const std::size_t stride = std::max<std::size_t>(1, files.size() / std::max(count, 1));
@@ -105,14 +103,7 @@ void SolveOne(benchmark::State& state, const std::string& path, int horizon, int
   state.counters["nodes"] = static_cast<double>(sample.nodes);
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
+using overtake::bench::Percentile;
 
 void PrintSummary() {
   std::printf("\nbnb solve time (ms, wall; node limit %d) per instance: median of its runs; then over instances\n",

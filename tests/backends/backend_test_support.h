@@ -1,10 +1,14 @@
 // Helpers shared by the backend suites: reference solves and tolerance checks.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "formulation/instance.h"
+#include "formulation/instance_io.h"
 #include "solvers/registry.h"
 
 namespace overtake::testing {
@@ -18,6 +22,17 @@ inline solvers::Solution ReferenceSolve(const formulation::Instance& instance) {
   auto reference = solvers::Create("enum", {{"max_switches", std::to_string(instance.horizon)},
                                             {"time_limit_ms", "1e9"}});
   return reference->Solve(instance);
+}
+
+// Every .json instance of `dir`, in file-name order.
+inline std::vector<formulation::Instance> ReadInstanceDirectory(const std::string& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<formulation::Instance> out;
+  for (const auto& f : files) out.push_back(formulation::ReadInstanceFile(f));
+  return out;
 }
 
 }  // namespace overtake::testing

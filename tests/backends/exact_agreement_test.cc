@@ -70,20 +70,10 @@ TEST(ExactAgreement, BnbEqualsFullEnumerationWithoutSmoothing) {
   }
 }
 
-std::vector<formulation::Instance> ReadDirectory(const std::string& dir) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  std::vector<formulation::Instance> out;
-  for (const auto& f : files) out.push_back(formulation::ReadInstanceFile(f));
-  return out;
-}
-
 // Paper-sized instances, generated and dumped from the simulation: bnb is never worse than
 // the default (two-switch) enumeration, and its bound certifies its objective.
 void ExpectNeverWorseThanDefaultEnumeration(const std::string& dir) {
-  const auto instances = ReadDirectory(dir);
+  const auto instances = testing::ReadInstanceDirectory(dir);
   EXPECT_GE(instances.size(), 100u);
   for (std::size_t i = 0; i < instances.size(); ++i) {
     SCOPED_TRACE(dir + " #" + std::to_string(i));
@@ -113,7 +103,7 @@ TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationOnSimulationDumps) {
 // Instances dumped from closed-loop runs with a 10-step horizon, all three modes: bnb equals
 // the enumeration of all 2^10 lane sequences.
 TEST(ExactAgreement, BnbEqualsFullEnumerationOnSimulationDumps) {
-  const auto instances = ReadDirectory("data/sim-instances/h10");
+  const auto instances = testing::ReadInstanceDirectory("data/sim-instances/h10");
   EXPECT_GE(instances.size(), 200u);
   int overtaking = 0;
   for (std::size_t i = 0; i < instances.size(); ++i)
@@ -123,7 +113,7 @@ TEST(ExactAgreement, BnbEqualsFullEnumerationOnSimulationDumps) {
 
 // The same with H = 12 (4096 lane sequences each), at 4 and 10 veh/min.
 TEST(ExactAgreement, BnbEqualsFullEnumerationOnLongerSimulationDumps) {
-  const auto instances = ReadDirectory("data/sim-instances/h12");
+  const auto instances = testing::ReadInstanceDirectory("data/sim-instances/h12");
   EXPECT_GE(instances.size(), 300u);
   int overtaking = 0;
   for (std::size_t i = 0; i < instances.size(); ++i)

@@ -41,20 +41,10 @@ void ExpectSameOnBothPaths(const std::string& backend, const formulation::Instan
   EXPECT_TRUE(check.feasible) << check.message;
 }
 
-std::vector<formulation::Instance> ReadDirectory(const std::string& dir) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  std::vector<formulation::Instance> out;
-  for (const auto& f : files) out.push_back(formulation::ReadInstanceFile(f));
-  return out;
-}
-
 TEST(QpPathAgreement, BnbOnTheDataSet) {
   Tally tally;
   for (const std::string dir : {"data/instances", "data/sim-instances/h20"}) {
-    const auto instances = ReadDirectory(dir);
+    const auto instances = testing::ReadInstanceDirectory(dir);
     EXPECT_GE(instances.size(), 100u);
     for (std::size_t i = 0; i < instances.size(); ++i)
       ExpectSameOnBothPaths("bnb", instances[i], dir + " #" + std::to_string(i), &tally);
