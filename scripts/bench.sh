@@ -16,6 +16,9 @@ echo "== QP solver =="
 echo "== start-up of whole processes (fork to exit) =="
 "$bin/startup_benchmark" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
   --benchmark_out=out/bench/startup.json --benchmark_out_format=json | tee out/bench/startup.txt | grep -E "median|Benchmark"
+echo "== bnb on the dense and the sparse node-QP path, H = 10..160 (every fourth scene) =="
+"$bin/sparse_qp_benchmark" --instances=32 --benchmark_out=out/bench/sparse_qp.json --benchmark_out_format=json \
+  | tee out/bench/sparse_qp.txt | sed -n '/bnb solve time/,$p'
 if [ -x "$bin/rounding_benchmark" ]; then
   echo "== rounding backends against bnb =="
   "$bin/rounding_benchmark" | tee out/bench/rounding.txt | tail -n 20
