@@ -50,7 +50,6 @@ class ActiveSetSolver {
  private:
   // Cholesky of P (or P + rho I when P is singular) and J0 = L^{-T}; false if P is not PSD.
   bool FactorizeIfChanged(const Eigen::MatrixXd& P);
-  void CollectWarmStart(const QpProblem& problem, const WorkingSet* warm_start, const Eigen::VectorXd* primal_guess);
   DualStatus SolveProximal(const QpProblem& problem, const Eigen::VectorXd* primal_guess, int* iterations);
   // Certificate of unboundedness for a proximal step d: P d = 0, q'd < 0, d in the recession cone.
   bool IsRecessionDirection(const QpProblem& problem, const Eigen::VectorXd& d);

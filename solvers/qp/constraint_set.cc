@@ -97,14 +97,14 @@ void ConstraintSet::ProjectNormal(ConstraintRef ref, const Eigen::MatrixXd& J, E
   if (ref.side > 0) d = -d;
 }
 
-void ConstraintSet::Consider(int c, double activity, double primal_tolerance, Violation& worst,
-                             double& worst_scaled) const {
+void ConsiderSides(int c, double activity, double lower, double upper, double inverse_norm, double primal_tolerance,
+                   Violation& worst, double& worst_scaled) {
   for (const signed char side : {static_cast<signed char>(-1), static_cast<signed char>(1)}) {
-    const double bound = side < 0 ? lower_[c] : upper_[c];
+    const double bound = side < 0 ? lower : upper;
     if (!std::isfinite(bound)) continue;
     const double amount = side * (activity - bound);
     if (amount <= primal_tolerance * std::max(1.0, std::abs(bound))) continue;
-    const double scaled = amount * inverse_norm_[c];
+    const double scaled = amount * inverse_norm;
     if (scaled > worst_scaled || (!worst.found && amount > 0.0)) {
       worst_scaled = scaled;
       worst = {{c, side}, amount, true};

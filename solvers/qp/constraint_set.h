@@ -31,6 +31,12 @@ struct Violation {
   bool found = false;
 };
 
+// For MostViolated: both sides of constraint c (bounds lower, upper; activity a_c'x; inverse_norm
+// 1/|a_c|): keeps in `worst` the largest violation / |a_c| among violations > primal_tolerance
+// max(1, |bound|) (a zero row's by amount alone while nothing else is found).
+void ConsiderSides(int c, double activity, double lower, double upper, double inverse_norm, double primal_tolerance,
+                   Violation& worst, double& worst_scaled);
+
 class ConstraintSet {
  public:
   // Brings the copy up to date with `problem`; returns false (and names the constraint in *why)
@@ -63,8 +69,9 @@ class ConstraintSet {
   // a_r'x through the nonzeros when the row is sparse (rate rows have two), densely otherwise.
   double RowDot(int r, const Eigen::VectorXd& x) const;
   bool IsSparse(int r) const { return 4 * nonzero_count_[r] < n_; }
-  // Considers both sides of constraint c with activity a_c'x for MostViolated.
-  void Consider(int c, double activity, double primal_tolerance, Violation& worst, double& worst_scaled) const;
+  void Consider(int c, double activity, double primal_tolerance, Violation& worst, double& worst_scaled) const {
+    ConsiderSides(c, activity, lower_[c], upper_[c], inverse_norm_[c], primal_tolerance, worst, worst_scaled);
+  }
 
   int n_ = -1;
   int m_ = -1;

@@ -44,7 +44,6 @@ class SparseActiveSetSolver {
  private:
   // Sets rho_ (0 when P is definite on the equalities' null space); false if no rho helps.
   bool DecideDefiniteness(const SparseQpProblem& problem);
-  void CollectWarmStart(const SparseQpProblem& problem, const WorkingSet* warm_start, const Eigen::VectorXd* primal_guess);
   DualStatus SolveProximal(const SparseQpProblem& problem, const Eigen::VectorXd* primal_guess, int* iterations);
   bool IsRecessionDirection(const SparseQpProblem& problem, const Eigen::VectorXd& d);
   void Finish(const SparseQpProblem& problem, QpStatus status, const char* message);

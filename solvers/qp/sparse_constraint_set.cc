@@ -50,21 +50,6 @@ void SparseConstraintSet::AddNormal(ConstraintRef ref, double scale, Eigen::Vect
   for (const RowTerm& t : Terms(ref.index)) y(t.col) += s * t.value;
 }
 
-void SparseConstraintSet::Consider(int c, double activity, double primal_tolerance, Violation& worst,
-                                   double& worst_scaled) const {
-  for (const signed char side : {static_cast<signed char>(-1), static_cast<signed char>(1)}) {
-    const double bound = side < 0 ? lower_[c] : upper_[c];
-    if (!std::isfinite(bound)) continue;
-    const double amount = side * (activity - bound);
-    if (amount <= primal_tolerance * std::max(1.0, std::abs(bound))) continue;
-    const double scaled = amount * inverse_norm_[c];
-    if (scaled > worst_scaled || (!worst.found && amount > 0.0)) {
-      worst_scaled = scaled;
-      worst = {{c, side}, amount, true};
-    }
-  }
-}
-
 Violation SparseConstraintSet::MostViolated(const Eigen::VectorXd& x, double primal_tolerance) const {
   Violation worst;
   double worst_scaled = 0.0;

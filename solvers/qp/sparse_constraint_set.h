@@ -41,7 +41,9 @@ class SparseConstraintSet {
   const std::vector<int>& live_rows() const { return live_rows_; }
 
  private:
-  void Consider(int c, double activity, double primal_tolerance, Violation& worst, double& worst_scaled) const;
+  void Consider(int c, double activity, double primal_tolerance, Violation& worst, double& worst_scaled) const {
+    ConsiderSides(c, activity, lower_[c], upper_[c], inverse_norm_[c], primal_tolerance, worst, worst_scaled);
+  }
 
   const SparseQpProblem* problem_ = nullptr;
   int n_ = 0;
