@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev          # dense linear algebra: QP solver, problem data
   libboost-dev           # Boost.Math: exact Student-t quantiles for the report's intervals
-  libsuitesparse-dev     # sparse factorizations
+  libsuitesparse-dev     # CHOLMOD: the sparse node-QP path (solver.<backend>.qp = "sparse")
   coinor-libipopt-dev    # Ipopt: relaxation of the big-M MIQP (ipopt-round)
   libnlopt-cxx-dev       # NLopt SLSQP: relaxation of the big-M MIQP (nlopt-round)
   sumo                   # SUMO + libsumocpp + netconvert: the traffic simulation; libtracicpp + sumo-gui: --gui
