@@ -4,7 +4,7 @@
 set -euo pipefail
 build_dir=${1:-build}
 bin="$build_dir/bin"
-suites=" ${BENCH_SUITES:-backends qp startup rounding scaling} "
+suites=" ${BENCH_SUITES:-backends qp startup sparse rounding scaling} "
 want() { [[ "$suites" == *" $1 "* ]]; }
 mkdir -p out/bench
 # Extra instance folders (e.g. a fresh --dump-instances folder) can be passed as arguments.
@@ -24,6 +24,11 @@ if want startup; then
   echo "== start-up of whole processes (fork to exit) =="
   "$bin/startup_benchmark" --benchmark_repetitions=10 --benchmark_report_aggregates_only=true \
     --benchmark_out=out/bench/startup.json --benchmark_out_format=json | tee out/bench/startup.txt | grep -E "median|Benchmark"
+fi
+if want sparse; then
+  echo "== bnb on the dense and the sparse node-QP path, H = 10..160 (every fourth scene) =="
+  "$bin/sparse_qp_benchmark" --instances=32 --benchmark_out=out/bench/sparse_qp.json --benchmark_out_format=json \
+    | tee out/bench/sparse_qp.txt | sed -n '/bnb solve time/,$p'
 fi
 if want rounding && [ -x "$bin/rounding_benchmark" ]; then
   echo "== rounding backends against bnb =="

@@ -43,11 +43,7 @@ std::map<std::string, std::map<std::string, std::vector<Sample>>> g_samples;
 
 InstanceSet LoadSet(const fs::path& dir) {
   InstanceSet set{(dir.parent_path().filename() / dir.filename()).string(), {}};
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) set.instances.push_back(overtake::formulation::ReadInstanceFile(f));
+  for (const auto& f : overtake::bench::JsonFiles(dir)) set.instances.push_back(overtake::formulation::ReadInstanceFile(f));
   return set;
 }
 

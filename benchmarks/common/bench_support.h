@@ -1,12 +1,22 @@
-// Small helpers shared by the benchmark executables: quantiles of per-instance times and
-// comma-separated flag values.
+// Small helpers shared by the benchmark executables: a folder's instance files, quantiles of
+// per-instance times and comma-separated flag values.
 #pragma once
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace overtake::bench {
+
+// The .json files of `dir`, sorted by name.
+inline std::vector<std::filesystem::path> JsonFiles(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 // The q-quantile of v (0 <= q <= 1) by linear interpolation between order statistics:
 // x(lo) + (pos - lo) (x(lo+1) - x(lo)) with pos = q (n - 1), lo = floor(pos); 0 when empty.
