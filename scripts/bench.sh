@@ -7,6 +7,12 @@ bin="$build_dir/bin"
 suites=" ${BENCH_SUITES:-backends qp startup sparse rounding scaling} "
 want() { [[ "$suites" == *" $1 "* ]]; }
 mkdir -p out/bench
+{
+  echo "date: $(date -u +%FT%TZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  echo "cpu: $(lscpu 2>/dev/null | sed -n 's/^Model name: *//p'), $(nproc) cores"
+  echo "memory: $(awk '/MemTotal/ {printf "%.1f GiB", $2 / 1048576}' /proc/meminfo)"
+  echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+} > out/bench/machine.txt
 # Extra instance folders (e.g. a fresh --dump-instances folder) can be passed as arguments.
 extra=()
 for dir in "${@:2}"; do extra+=(--instances="$dir"); done
@@ -49,3 +55,5 @@ if want scaling && [ -x "$bin/scaling_benchmark" ]; then
   python3 benchmarks/scaling/plot_scaling.py out/bench/scaling | xargs -I{} cp {} docs/figures/benchmarks/
   echo "(scaling part: $((SECONDS - start)) s)"
 fi
+echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" >> out/bench/machine.txt
+python3 scripts/bench_report.py out/bench docs/benchmarks.md

@@ -1,11 +1,13 @@
-// Solve latency of the backends on instance sets (default: data/instances, the generated
-// set, and data/sim-instances/h20, instances dumped from closed-loop runs; more with
-// --instances=DIR, and --backends=a,b to choose backends).
+// Solve latency of the backends on instance sets (the generated set, closed-loop dumps and
+// the dense and hard sets; more with --instances=DIR, and --backends=a,b to choose backends).
 //
 // Google Benchmark times one solve of each instance per backend (BM_Solve/<backend>/<i>);
 // after the run a table gives, per backend and set, the distribution over instances of the
-// per-instance median time: median, p90, p99, max, nodes per solve, and ratios to `bnb`
-// measured in the same run, with p99 against the 500 ms control budget.
+// per-instance median time: median, p90, p99, max, the p99 and max of each instance's first
+// solve on a fresh backend (what the closed loop sees after a cold start), nodes and QP
+// iterations per solve, and ratios to `bnb` measured in the same run, with p99 against the
+// 500 ms control budget. Sets by default: data/instances, data/sim-instances/h20 and
+// data/dense/{sim,random,hard}.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -35,6 +37,7 @@ struct InstanceSet {
 struct Sample {
   std::vector<double> ms;  // every timed solve
   std::int64_t nodes = 0;
+  std::int64_t qp_iterations = 0;
   std::string status;
 };
 
@@ -56,45 +59,61 @@ void SolveOne(benchmark::State& state, const std::string& backend_name, const In
     benchmark::DoNotOptimize(solution.objective);
     sample.ms.push_back(solution.solve_time_ms);
     sample.nodes = solution.nodes;
+    sample.qp_iterations = solution.stats.qp_iterations;
     sample.status = std::string(overtake::solvers::ToString(solution.status));
   }
   state.counters["nodes"] = static_cast<double>(sample.nodes);
 }
 
+// The instances of one backend and set that ran (a --benchmark_filter may leave some out).
+std::vector<const Sample*> Ran(const std::vector<Sample>& samples) {
+  std::vector<const Sample*> ran;
+  for (const Sample& s : samples)
+    if (!s.ms.empty()) ran.push_back(&s);
+  return ran;
+}
+
 void PrintSummary() {
   std::printf("\nPer-instance median solve time (ms), distribution over instances\n");
-  std::printf("%-12s %-20s %5s %9s %9s %9s %9s %8s %8s %10s %12s\n", "backend", "set", "n", "median", "p90",
-              "p99", "max", "nodes50", "optimal", "x bnb p50", "p99/budget");
+  std::printf("%-12s %-20s %5s %9s %9s %9s %9s %9s %9s %8s %8s %8s %10s %12s\n", "backend", "set", "n", "median", "p90",
+              "p99", "max", "cold p99", "cold max", "nodes50", "qpit50", "optimal", "x bnb p50", "p99/budget");
   std::map<std::string, double> bnb_median;
   for (const auto& [set, samples] : g_samples["bnb"]) {
     std::vector<double> med;
-    for (const Sample& s : samples) med.push_back(Percentile(s.ms, 0.5));
+    for (const Sample* s : Ran(samples)) med.push_back(Percentile(s->ms, 0.5));
     bnb_median[set] = Percentile(med, 0.5);
   }
   for (const auto& [backend, sets] : g_samples) {
     for (const auto& [set, samples] : sets) {
-      std::vector<double> med, nodes;
+      const std::vector<const Sample*> ran = Ran(samples);
+      if (ran.empty()) continue;
+      std::vector<double> med, cold, nodes, iterations;
       int optimal = 0;
-      for (const Sample& s : samples) {
-        med.push_back(Percentile(s.ms, 0.5));
-        nodes.push_back(static_cast<double>(s.nodes));
-        optimal += s.status == "optimal" || s.status == "infeasible";
+      for (const Sample* s : ran) {
+        med.push_back(Percentile(s->ms, 0.5));
+        cold.push_back(s->ms.front());
+        nodes.push_back(static_cast<double>(s->nodes));
+        iterations.push_back(static_cast<double>(s->qp_iterations));
+        optimal += s->status == "optimal" || s->status == "infeasible";
       }
       const double p50 = Percentile(med, 0.5), p99 = Percentile(med, 0.99);
       const double ratio = bnb_median.count(set) && bnb_median[set] > 0 ? p50 / bnb_median[set] : 0.0;
-      std::printf("%-12s %-20s %5zu %9.4f %9.4f %9.4f %9.4f %8.0f %4d/%-3zu %10.1f %12.2e\n", backend.c_str(),
-                  set.c_str(), samples.size(), p50, Percentile(med, 0.9), p99,
-                  *std::max_element(med.begin(), med.end()), Percentile(nodes, 0.5), optimal, samples.size(), ratio,
-                  p99 / kControlBudgetMs);
+      std::printf("%-12s %-20s %5zu %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %8.0f %8.0f %4d/%-3zu %10.1f %12.2e\n",
+                  backend.c_str(), set.c_str(), ran.size(), p50, Percentile(med, 0.9), p99,
+                  *std::max_element(med.begin(), med.end()), Percentile(cold, 0.99),
+                  *std::max_element(cold.begin(), cold.end()), Percentile(nodes, 0.5), Percentile(iterations, 0.5), optimal, ran.size(), ratio, p99 / kControlBudgetMs);
     }
   }
-  std::printf("(optimal counts proven statuses: optimal or infeasible; 'x bnb p50' is the median ratio to bnb)\n");
+  std::printf("(optimal counts proven statuses: optimal or infeasible; cold: each instance's first solve on a\n"
+              " fresh backend; qpit50 the median QP iterations per solve; 'x bnb p50' is the median ratio to bnb)\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<fs::path> dirs{OVERTAKE_DATA_DIR "/instances", OVERTAKE_DATA_DIR "/sim-instances/h20"};
+  std::vector<fs::path> dirs{OVERTAKE_DATA_DIR "/instances", OVERTAKE_DATA_DIR "/sim-instances/h20",
+                             OVERTAKE_DATA_DIR "/dense/sim", OVERTAKE_DATA_DIR "/dense/random",
+                             OVERTAKE_DATA_DIR "/dense/hard"};
   std::vector<std::string> backends{"bnb", "enum", "ipopt-round", "nlopt-round"};
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {
