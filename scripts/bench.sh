@@ -17,7 +17,7 @@ mkdir -p out/bench
 extra=()
 for dir in "${@:2}"; do extra+=(--instances="$dir"); done
 if want backends; then
-  echo "== backend latency (data/instances, data/sim-instances/h20 ${extra[*]}) =="
+  echo "== backend latency (data/instances, data/sim-instances/h20, data/dense/{sim,random,hard} ${extra[*]}) =="
   "$bin/backend_latency_benchmark" "${extra[@]}" --benchmark_min_time=0.05 \
     --benchmark_out=out/bench/backends.json --benchmark_out_format=json | tee out/bench/backends.txt | sed -n '/Per-instance median/,$p'
 fi
