@@ -42,12 +42,24 @@ Decision FallbackDecision(const formulation::Instance& in, const ControlSettings
   return d;
 }
 
-double PeriodSolveMs(const Decision& d) {
-  double ms = d.candidate_solve_ms.empty() ? d.solution.solve_time_ms : 0.0;
-  for (double x : d.candidate_solve_ms) ms += x;
-  if (d.relaxed_solution) ms += d.relaxed_solution->solve_time_ms;
+namespace {
+
+// Σ over the decision's solves of one time field: the candidates' `candidates` (safe profile)
+// or the one solve's, plus the fallback's re-solve.
+double PeriodSum(const Decision& d, const std::vector<double>& candidates, double solvers::Solution::*time) {
+  double ms = candidates.empty() ? d.solution.*time : 0.0;
+  for (double x : candidates) ms += x;
+  if (d.relaxed_solution) ms += (*d.relaxed_solution).*time;
   return ms;
 }
+
+}  // namespace
+
+double PeriodSolveMs(const Decision& d) {
+  return PeriodSum(d, d.candidate_solve_ms, &solvers::Solution::solve_time_ms);
+}
+
+double PeriodCpuMs(const Decision& d) { return PeriodSum(d, d.candidate_cpu_ms, &solvers::Solution::cpu_time_ms); }
 
 SharedPlan PlanToShare(const VehicleState& cav, const Decision& d, double dt, double time) {
   const formulation::Plan& plan = d.solution.plan;
@@ -159,10 +171,11 @@ Decision Controller::Decide(const std::string& cav, const Situation& situation) 
 }
 
 Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   auto solve = [&](std::string_view problem, const formulation::Instance& instance) {
     solvers::Solution solution = Solve(cav, problem, instance);
     times.push_back(solution.solve_time_ms);
+    cpu_times.push_back(solution.cpu_time_ms);
     return solution;
   };
   std::optional<solvers::Solution> chosen;
@@ -187,6 +200,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   }
   Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, s.instance, std::move(paper));
   d.candidate_solve_ms = std::move(times);
+  d.candidate_cpu_ms = std::move(cpu_times);
   return d;
 }
 

@@ -35,6 +35,7 @@ struct Decision {
   // Safe profile: the time of every candidate solve of the period, in order (the applied
   // one among them); empty for the paper's profile, whose only solve is `solution`.
   std::vector<double> candidate_solve_ms;
+  std::vector<double> candidate_cpu_ms;  // their CPU times (Solution::cpu_time_ms), same order
   ShieldOutcome shield;         // what the safety shield changed (safe profile)
 };
 
@@ -55,6 +56,9 @@ Decision FallbackDecision(const formulation::Instance& instance, const ControlSe
 // The wall time of every solve of one decision, ms: the candidate solves (safe profile) or
 // the one solve (paper's), plus the fallback's re-solve; what the control budget sees.
 double PeriodSolveMs(const Decision& decision);
+// The same sum over the solves' CPU times (Solution::cpu_time_ms): what the solver itself took,
+// whatever else ran on the machine.
+double PeriodCpuMs(const Decision& decision);
 
 // What a CAV broadcasts for `decision` made at `time` (v2v.share_plans, shared_plans.h): the
 // applied plan, its u(1) the target speed the shield left (a speed cap lowers it); a

@@ -27,7 +27,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
                                    "ended_by", "min_ttc_s", "conflicts", "standoffs"}),
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
-                                   "vehicles", "plan", "shield", "period_ms"}),
+                                   "vehicles", "plan", "shield", "period_ms", "period_cpu_ms"}),
       trajectories_(out / "trajectories.csv",
                     {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
       dump_dir_(std::move(dump_dir)),
@@ -52,7 +52,7 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                relaxed ? std::string(solvers::ToString(relaxed->status)) : "", relaxed ? io::CsvNumber(relaxed->solve_time_ms) : "",
                std::to_string(instance.ego.lane), std::to_string(d.target_lane), io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
                std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield),
-               io::CsvNumber(control::PeriodSolveMs(d))});
+               io::CsvNumber(control::PeriodSolveMs(d)), io::CsvNumber(control::PeriodCpuMs(d))});
 }
 
 void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_view problem,

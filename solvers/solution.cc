@@ -56,6 +56,7 @@ nlohmann::json SolutionToJson(const Solution& solution, const std::string& insta
   if (solution.bound && std::isfinite(*solution.bound)) out["bound"] = *solution.bound;
   out["nodes"] = solution.nodes;
   out["solve_time_ms"] = solution.solve_time_ms;
+  out["cpu_time_ms"] = solution.cpu_time_ms;
   out["stats"] = SearchStatsToJson(solution.stats);
   if (!solution.message.empty()) out["message"] = solution.message;
   return out;

@@ -58,6 +58,8 @@ struct Solution {
   formulation::Plan plan;       // u(1..H), lane(1..H) when HasPlan(status)
   std::int64_t nodes = 0;       // search nodes (or QPs) the backend processed
   double solve_time_ms = 0.0;   // wall time of the solve alone, in process
+  double cpu_time_ms = 0.0;     // CPU time of the solving thread over the same span: the wall
+                                // time without what other processes took (a loaded machine)
   SearchStats stats;            // how the search went
 
   // One line: backend, status, objective, bound, nodes, time.

@@ -151,6 +151,11 @@ TEST_P(BackendContract, ReportsConsistentSearchStats) {
     EXPECT_EQ(line["stats"]["nodes_explored"], got.nodes);
     EXPECT_EQ(line["stats"]["qps_solved"], stats.qps_solved);
     EXPECT_EQ(line["stats"]["qp_iterations"], stats.qp_iterations);
+    // CPU time of the solving thread: counted, and never more than the wall time it ran in
+    // (1 ms of slack for the clocks' resolution).
+    EXPECT_GE(got.cpu_time_ms, 0.0);
+    EXPECT_LE(got.cpu_time_ms, got.solve_time_ms + 1.0);
+    EXPECT_EQ(line["cpu_time_ms"], got.cpu_time_ms);
     // Every solved QP but a warm-started one that held at once takes an iteration.
     if (GetParam() == "bnb" && stats.qps_solved > 0) {
       EXPECT_GE(stats.qp_iterations, 1);
