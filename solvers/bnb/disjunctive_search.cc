@@ -104,31 +104,29 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const
   if (b->low[j] > b->high[j]) return false;
   double low = 0.0, high = 0.0;
   bool own_lane = false;
-  // Forward: s(i) in [L(i-1) + advance_min(i), U(i-1) + advance_max(i)], snapped to the
-  // options of step i.
-  for (int i = j + 1; i <= horizon; ++i) {
-    if (!Snap(i, std::max(b->low[i], b->low[i - 1] + options_.advance_min[i]),
-              std::min(b->high[i], b->high[i - 1] + options_.advance_max[i]), &low, &high, &own_lane))
-      return false;  // no option qualified
+  // Narrows step i to the options of step i within [lo, hi] (and its bounds); false when none is left.
+  auto tighten = [&](int i, double lo, double hi) {
+    if (!Snap(i, std::max(b->low[i], lo), std::min(b->high[i], hi), &low, &high, &own_lane)) return false;
     b->low[i] = std::max(b->low[i], low - kPropagationSlack);
     b->high[i] = std::min(b->high[i], high + kPropagationSlack);
-  }
+    return true;
+  };
+  // Forward: s(i) in [L(i-1) + advance_min(i), U(i-1) + advance_max(i)].
+  for (int i = j + 1; i <= horizon; ++i)
+    if (!tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i]))
+      return false;  // no option qualified
   // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
   // later step's narrow options (the pass problem's place ahead of the leader at H) move the
   // steps before it (beside the leader: forced into the oncoming lane).
-  b->forced_after = 0;
-  for (int i = horizon - 1; i >= j + 1; --i) {
-    if (!Snap(i, std::max(b->low[i], b->low[i + 1] - options_.advance_max[i + 1]),
-              std::min(b->high[i], b->high[i + 1] - options_.advance_min[i + 1]), &low, &high, &own_lane))
+  for (int i = horizon - 1; i >= j + 1; --i)
+    if (!tighten(i, b->low[i + 1] - options_.advance_max[i + 1], b->high[i + 1] - options_.advance_min[i + 1]))
       return false;
-    b->low[i] = std::max(b->low[i], low - kPropagationSlack);
-    b->high[i] = std::min(b->high[i], high + kPropagationSlack);
-  }
   if (j >= 1 && j < horizon) {  // the chosen option's own step (step 0 is fixed)
     b->low[j] = std::max(b->low[j], b->low[j + 1] - options_.advance_max[j + 1]);
     b->high[j] = std::min(b->high[j], b->high[j + 1] - options_.advance_min[j + 1]);
     if (b->low[j] > b->high[j] + kPropagationSlack) return false;
   }
+  b->forced_after = 0;
   for (int i = j + 1; i <= horizon; ++i) {
     Snap(i, b->low[i], b->high[i], &low, &high, &own_lane);
     b->forced_after += own_lane ? 0 : 1;
