@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/candidate_problems.h"
+#include "formulation/feasibility.h"
 
 namespace overtake::control {
 
@@ -125,11 +126,33 @@ bool Planned(const solvers::Solution& s) { return solvers::HasPlan(s.status) && 
 Decision Controller::Decide(const std::string& cav, const formulation::Instance& instance) {
   solvers::Solution solution = Solve(cav, "paper", instance);
   if (Planned(solution)) return Apply(cav, std::move(solution), PlanKind::kPaper);
-  return Fallback(cav, instance, std::move(solution));
+  return Fallback(cav, {{PlanKind::kPaper, &instance}}, instance, std::move(solution));
 }
 
-Decision Controller::Fallback(const std::string& cav, const formulation::Instance& instance,
+std::optional<Decision> Controller::FollowPrevious(const std::string& cav, const Problems& problems) {
+  auto it = previous_.find(cav);
+  if (!settings_.fallback_previous_plan || it == previous_.end()) return std::nullopt;
+  const formulation::Plan shifted = ShiftPlan(it->second);
+  for (const auto& [kind, instance] : problems) {
+    if (static_cast<int>(shifted.u.size()) != instance->horizon) continue;
+    if (!formulation::CheckFeasibility(*instance, shifted).feasible) continue;
+    Decision d;
+    d.fallback = FallbackKind::kPrevious;
+    d.plan = kind;
+    d.target_speed = shifted.u.front();
+    d.target_lane = shifted.lane.front();
+    it->second = shifted;  // the next period shifts it again, or warm-starts from it
+    return d;
+  }
+  return std::nullopt;
+}
+
+Decision Controller::Fallback(const std::string& cav, const Problems& problems, const formulation::Instance& instance,
                               solvers::Solution failed) {
+  if (std::optional<Decision> tail = FollowPrevious(cav, problems)) {
+    tail->solution = std::move(failed);
+    return std::move(*tail);
+  }
   previous_.erase(cav);
   Decision d;
   // Fallback stage 1: the same problem with every margin scaled by fallback_margin_scale.
@@ -180,17 +203,24 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   };
   std::optional<solvers::Solution> chosen;
   PlanKind kind = PlanKind::kNone;
+  Problems problems;  // the period's problems, for fallback stage 0
+  std::optional<OwnLaneProblems> own;
+  std::optional<formulation::Instance> committed_problem;
   if (s.instance.ego.lane == formulation::kOwnLane) {
-    const OwnLaneProblems problems = OwnLaneProblemsOf(s, settings_, cav_);
-    solvers::Solution stay = solve("stay", problems.stay);
-    if (problems.pass) {
-      solvers::Solution pass = solve("pass", *problems.pass);
+    own = OwnLaneProblemsOf(s, settings_, cav_);
+    problems.emplace_back(PlanKind::kStay, &own->stay);
+    solvers::Solution stay = solve("stay", own->stay);
+    if (own->pass) {
+      problems.emplace_back(PlanKind::kPass, &*own->pass);
+      solvers::Solution pass = solve("pass", *own->pass);
       if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
         chosen = std::move(pass), kind = PlanKind::kPass;
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
-    solvers::Solution committed = solve("committed", CommittedProblem(s, settings_, cav_));
+    committed_problem = CommittedProblem(s, settings_, cav_);
+    problems.emplace_back(PlanKind::kCommitted, &*committed_problem);
+    solvers::Solution committed = solve("committed", *committed_problem);
     if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
   }
   solvers::Solution paper;
@@ -198,7 +228,8 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
     paper = solve("paper", s.instance);
     if (Planned(paper)) chosen = std::move(paper), kind = PlanKind::kPaper;
   }
-  Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, s.instance, std::move(paper));
+  problems.emplace_back(PlanKind::kPaper, &s.instance);
+  Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, problems, s.instance, std::move(paper));
   d.candidate_solve_ms = std::move(times);
   d.candidate_cpu_ms = std::move(cpu_times);
   return d;

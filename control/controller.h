@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@
 
 namespace overtake::control {
 
-// Who decided a period when the backend returned no plan (names in sim/choices.h).
-enum class FallbackKind { kNone, kRelaxed, kBrake };
+// Who decided a period when the backend returned no plan (names in sim/choices.h; the values
+// are solves.csv's `fallback` column: 0 none, 1 relaxed, 2 brake, 3 previous).
+enum class FallbackKind { kNone, kRelaxed, kBrake, kPrevious };
 
 // Which problem's optimum was applied (candidate_problems.h; kPaper: the paper's instance).
 enum class PlanKind { kNone, kPaper, kStay, kPass, kCommitted };
@@ -39,7 +41,11 @@ struct Decision {
   ShieldOutcome shield;         // what the safety shield changed (safe profile)
 };
 
-// When a solve returns no plan, the fallback runs in two stages:
+// When a solve returns no plan, the fallback runs in three stages:
+//  0. (control.fallback_previous_plan) the CAV's previous plan shifted by one period
+//     (ShiftPlan), when it still passes the feasibility check on (C1)-(C4) of one of the
+//     period's problems: a failed or timed-out solve then does not discard a plan that is
+//     still safe (the MPC's tail; an exact backend's `infeasible` leaves no such plan);
 //  1. re-solve with every margin (M0, Mv, Ma, Ml) scaled by fallback_margin_scale (0: skip);
 //     its plan's D(1) and u(1) are applied, u(1) capped at v0 when it stays in the own lane
 //     (a relaxed plan must not close in on the vehicle whose margin it could not keep);
@@ -100,8 +106,13 @@ class Controller {
   solvers::Solution Solve(const std::string& cav, std::string_view problem, const formulation::Instance& instance);
   // The decision of a solution with a plan; remembers the plan for the next warm start.
   Decision Apply(const std::string& cav, solvers::Solution solution, PlanKind kind);
-  // The two-stage fallback on `instance` after `failed` had no plan.
-  Decision Fallback(const std::string& cav, const formulation::Instance& instance, solvers::Solution failed);
+  // The period's problems that the previous plan may still solve (fallback stage 0), in order.
+  using Problems = std::vector<std::pair<PlanKind, const formulation::Instance*>>;
+  // The fallback on `instance` after `failed` had no plan: stage 0 on `problems`, then 1 and 2.
+  Decision Fallback(const std::string& cav, const Problems& problems, const formulation::Instance& instance,
+                    solvers::Solution failed);
+  // Fallback stage 0: the CAV's previous plan shifted, applied when feasible for one of `problems`.
+  std::optional<Decision> FollowPrevious(const std::string& cav, const Problems& problems);
   Decision DecideSafe(const std::string& cav, const Situation& situation);
 
   std::unique_ptr<solvers::Backend> backend_;

@@ -60,6 +60,9 @@ class Perception {
     coverage_.erase(cav);
     plans_.Forget(cav);
   }
+  // What the V2V links delivered and lost so far: track messages, plan messages.
+  const LinkCounts& track_links() const { return channel_.counts(); }
+  const LinkCounts& plan_links() const { return plans_.counts(); }
   const TrackStore* Store(const std::string& cav) const {
     auto it = stores_.find(cav);
     return it == stores_.end() ? nullptr : &it->second;

@@ -71,14 +71,21 @@ ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& setti
       out.speed_capped = true;
     }
   }
-  if (driven.ahead < kInf) {
-    const double cap = MaxSafeSpeed(driven.ahead, v0, driven.ahead_speed, period, m);
+  // Stopping distance behind the same-direction leader of a lane, at the hardest braking if need be.
+  auto keep_stopping_distance = [&](const LaneGaps& g) {
+    if (!(g.ahead < kInf)) return;
+    const double cap = MaxSafeSpeed(g.ahead, v0, g.ahead_speed, period, m);
     const double hardest = std::max(0.0, v0 + a_min * period);
     if (target_speed > cap + 1e-9) {
       target_speed = std::max(cap, hardest);
       out.speed_capped = true;
     }
-  }
+  };
+  keep_stopping_distance(driven);
+  // A commanded change takes effect at the next SUMO step, or never when SUMO refuses it
+  // (faults.lane_change_drop; lane_changes_refused): u(1) keeps the stopping distance behind
+  // the leader of the lane the CAV is in as well.
+  if (target_lane != lane) keep_stopping_distance(GapsIn(s, lane));
   return out;
 }
 

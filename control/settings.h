@@ -62,6 +62,7 @@ struct ControlSettings {
   // Per-solve wall-time limit, ms (inside the 500 ms budget). The backend's own
   // solver.<backend>.time_limit_ms also applies: the smaller of the two wins.
   double time_limit_ms = 400.0;
+  bool fallback_previous_plan = true;  // fallback stage 0: the previous plan shifted, when still feasible
   double fallback_margin_scale = 0.5;  // fallback stage 1: re-solve with margins times this (0: skip)
   double fallback_decel = 4.0;       // fallback braking rate, m/s² (> 0)
   double fallback_return_gap = 2.0;  // fallback returns to the own lane with this gap free, m

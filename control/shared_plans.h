@@ -77,11 +77,13 @@ class PlanChannel {
   double ClaimOf(const std::string& cav) const;
   // Forgets a CAV that left the road, as a sender and as a receiver.
   void Forget(const std::string& cav);
+  const LinkCounts& counts() const { return counts_; }
 
  private:
   ChannelSettings settings_;
   double period_;
   std::mt19937_64 rng_;
+  LinkCounts counts_;
   std::map<std::string, std::deque<SharedPlan>> sent_;  // by sender, newest last
   struct Inbox {
     std::map<std::string, SharedPlan> plans;    // by sender: the newest received

@@ -40,6 +40,13 @@ struct ChannelSettings {
   double loss = 0.0;     // each (sender, receiver, period) message is lost with this probability
 };
 
+// What a link delivered: messages within range that arrived (each delay_periods periods
+// late) and ones lost on the way.
+struct LinkCounts {
+  long delivered = 0;
+  long lost = 0;
+};
+
 // The broadcast medium: every period each CAV sends one Message; a receiver gets the
 // messages sent `delay_periods` periods ago by CAVs within range (at send time) of its
 // current position, minus the lost ones. Deterministic for a given seed.
@@ -50,10 +57,12 @@ class Channel {
   void Broadcast(std::vector<Message> messages);
   // Messages delivered to `receiver` (at `receiver_x`) in the current period, by sender id.
   std::vector<Message> Deliver(const std::string& receiver, double receiver_x);
+  const LinkCounts& counts() const { return counts_; }
 
  private:
   ChannelSettings settings_;
   std::mt19937_64 rng_;
+  LinkCounts counts_;
   std::deque<std::vector<Message>> history_;  // newest last
 };
 

@@ -23,8 +23,9 @@ struct ChoiceNames<control::Mode> {
 
 template <>
 struct ChoiceNames<control::FallbackKind> {
-  static constexpr std::array<ChoiceOption<control::FallbackKind>, 3> options{{
+  static constexpr std::array<ChoiceOption<control::FallbackKind>, 4> options{{
       {control::FallbackKind::kNone, "none", "the backend's plan was applied"},
+      {control::FallbackKind::kPrevious, "previous", "the previous plan shifted by one period, still feasible"},
       {control::FallbackKind::kRelaxed, "relaxed", "re-solve with the margins scaled down"},
       {control::FallbackKind::kBrake, "brake", "the braking rule"},
   }};

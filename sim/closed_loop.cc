@@ -9,10 +9,26 @@
 #include "control/selection.h"
 
 namespace overtake::sim {
+namespace {
+
+// The controller's backend: `backend` itself, or wrapped in a FaultyBackend (stored in
+// `faulty`) when [faults] injects solver faults.
+std::unique_ptr<solvers::Backend> WithSolverFaults(std::unique_ptr<solvers::Backend> backend,
+                                                   const FaultSettings& faults, FaultyBackend** faulty) {
+  if (!(faults.solver_failure > 0 || faults.solver_timeout > 0)) return backend;
+  auto wrapped = std::make_unique<FaultyBackend>(std::move(backend));
+  *faulty = wrapped.get();
+  return wrapped;
+}
+
+nlohmann::json LinkJson(const control::LinkCounts& c) { return {{"delivered", c.delivered}, {"lost", c.lost}}; }
+
+}  // namespace
 
 ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solvers::Backend> backend,
                        SumoWorld& world, RunOutputs& outputs, bool progress)
     : settings_(settings),
+      faults_(settings.faults, settings.run.seed ^ 0xD1B54A32D192ED03ULL),
       backend_name_(backend->name()),
       world_(world),
       outputs_(outputs),
@@ -25,7 +41,7 @@ ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solve
       demand_(settings.traffic, settings.run.step, settings.run.seed),
       perception_(settings.cav, settings.road.length, settings.road.lane_width, settings.control.period,
                   settings.run.seed ^ 0x9E3779B97F4A7C15ULL),
-      controller_(std::move(backend), settings.control, settings.cav),
+      controller_(WithSolverFaults(std::move(backend), settings.faults, &faulty_), settings.control, settings.cav),
       events_(settings.road.length),
       metrics_(settings.run.warmup, settings.run.duration, settings.run.step),
       safety_(SafetySettings{settings.run.step}) {
@@ -60,12 +76,31 @@ void ClosedLoop::ControlPeriod(double time) {
   for (int index : control::DecisionOrder(scene_, settings_.road.length)) {
     const control::VehicleState& cav = scene_[index];
     const control::Situation situation = Predict(cav, time);
+    if (faulty_) faulty_->Arm(faults_.DrawSolverFault());
     const control::Decision decision = controller_.Decide(cav.id, situation);
     perception_.SharePlan(control::PlanToShare(cav, decision, settings_.control.period, time));
     metrics_.OnDecision(backend_name_, decision, metrics_.Measuring(time));
     outputs_.Solve(time, cav, backend_name_, situation.instance, decision);
     Actuate(cav, decision);
   }
+  RemoveVehicle();
+}
+
+void ClosedLoop::RemoveVehicle() {
+  const std::optional<std::string> id = faults_.DrawRemoval(scene_);
+  if (!id) return;
+  world_.Remove(*id);
+  // No more commands to it; Record forgets it once it is off the road.
+  ramps_.erase(*id);
+  pending_out_.erase(*id);
+}
+
+nlohmann::json ClosedLoop::FaultsJson() const {
+  nlohmann::json j = FaultCountsJson(faults_.counts());
+  j["v2v_tracks"] = LinkJson(perception_.track_links());
+  j["v2v_plans"] = LinkJson(perception_.plan_links());
+  j["v2v_delay_periods"] = std::lround(settings_.cav.v2v_delay / settings_.control.period);
+  return j;
 }
 
 control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double time) {
@@ -91,17 +126,17 @@ void ClosedLoop::Actuate(const control::VehicleState& cav, const control::Decisi
   if (controlled_.insert(cav.id).second) world_.TakeControl(cav.id);
   const int lane = frame.Lane(cav);
   if (pending_out_.erase(cav.id) && lane == formulation::kOwnLane) ++lane_changes_refused_;
-  if (d.target_lane != lane) {
-    intents_[cav.id] = !cav.opposite;
-    if (d.target_lane == formulation::kOncomingLane) {
-      // SUMO drops the change unless duration * vmax fits in the road left.
-      const double left = std::max(0.0, settings_.road.length - frame.S(cav.x));
-      world_.ChangeToOpposite(cav.id, std::clamp(0.5 * left / ctl.limits.v_max, 0.1, ctl.period));
-      pending_out_.insert(cav.id);
-    } else {
-      world_.ChangeToOwn(cav.id);
-      events_.NoteReturnCommand(cav.id, d.fallback != control::FallbackKind::kNone);
-    }
+  // faults.lane_change_drop: a dropped command never reaches SUMO, and the CAV keeps its lane.
+  const bool change = d.target_lane != lane && !faults_.DropLaneChange();
+  if (d.target_lane != lane) intents_[cav.id] = !cav.opposite;
+  if (change && d.target_lane == formulation::kOncomingLane) {
+    // SUMO drops the change unless duration * vmax fits in the road left.
+    const double left = std::max(0.0, settings_.road.length - frame.S(cav.x));
+    world_.ChangeToOpposite(cav.id, std::clamp(0.5 * left / ctl.limits.v_max, 0.1, ctl.period));
+    pending_out_.insert(cav.id);
+  } else if (change) {
+    world_.ChangeToOwn(cav.id);
+    events_.NoteReturnCommand(cav.id, d.fallback != control::FallbackKind::kNone);
   } else if (lane == formulation::kOncomingLane) {
     // Staying in the oncoming lane: an explicit request to stay until the next decision,
     // so that SUMO does not run its own opposite-overtaking evaluation on the CAV (in

@@ -15,6 +15,8 @@
 #include "sim/collisions.h"
 #include "sim/demand.h"
 #include "sim/events.h"
+#include "sim/fault_injection.h"
+#include "sim/faulty_backend.h"
 #include "sim/metrics.h"
 #include "sim/run_outputs.h"
 #include "sim/safety_measures.h"
@@ -47,6 +49,8 @@ class ClosedLoop {
   const Metrics& metrics() const { return metrics_; }
   const SafetyMonitor& safety() const { return safety_; }
   long lane_changes_refused() const { return lane_changes_refused_; }
+  // The injected faults ([faults]) and the V2V links' deliveries and losses, as metrics.json's "faults".
+  nlohmann::json FaultsJson() const;
   const std::string& backend_name() const { return backend_name_; }
 
  private:
@@ -57,6 +61,8 @@ class ClosedLoop {
   control::Situation Predict(const control::VehicleState& cav, double time);
   // Speed ramp and lane command of one decision; counts lane changes SUMO refused.
   void Actuate(const control::VehicleState& cav, const control::Decision& decision);
+  // faults.vehicle_removal: after the period's decisions, a vehicle near a CAV vanishes.
+  void RemoveVehicle();
   // Every SUMO step: ramps, demand, SUMO, then Record.
   void Step(long k);
   // Collisions (SUMO's and geometric), teleports, arrivals, safety measures, attempts,
@@ -67,6 +73,8 @@ class ClosedLoop {
   void ReportProgress(long k, double now);
 
   SimulationSettings settings_;
+  FaultInjector faults_;
+  FaultyBackend* faulty_ = nullptr;  // the controller's backend when [faults] injects solver faults
   std::string backend_name_;
   SumoWorld& world_;
   RunOutputs& outputs_;

@@ -50,6 +50,7 @@ void Metrics::OnDecision(const std::string& backend, const control::Decision& d,
   ms.insert(ms.end(), d.candidate_solve_ms.begin(), d.candidate_solve_ms.end());
   if (d.relaxed_solution) ms.push_back(d.relaxed_solution->solve_time_ms);
   period_ms_.push_back(control::PeriodSolveMs(d));
+  period_cpu_ms_.push_back(control::PeriodCpuMs(d));
   ++solves_;
   ++fallback_kinds_[d.fallback];
   ++plan_kinds_[d.plan];
@@ -125,7 +126,8 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
   j["fallbacks"] = fallbacks_;
   j["fallbacks_measured"] = fallbacks_measured_;
   j["fallbacks_by_kind"] = nlohmann::json::object();
-  for (control::FallbackKind kind : {control::FallbackKind::kRelaxed, control::FallbackKind::kBrake}) {
+  for (control::FallbackKind kind :
+       {control::FallbackKind::kPrevious, control::FallbackKind::kRelaxed, control::FallbackKind::kBrake}) {
     auto it = fallback_kinds_.find(kind);
     j["fallbacks_by_kind"][std::string(config::ToString(kind))] = it == fallback_kinds_.end() ? 0 : it->second;
   }
@@ -158,6 +160,9 @@ nlohmann::json Metrics::TimingJson(double wall_s, double simulated_s) const {
   const SampleStats p = ComputeStats(period_ms_);
   // Every solve of one period together (the safe profile solves up to three problems).
   j["period_solve_ms"] = {{"count", p.count}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"max", p.max}};
+  // The same periods in the solving thread's CPU time: the solver's cost without the machine's load.
+  const SampleStats c = ComputeStats(period_cpu_ms_);
+  j["period_cpu_ms"] = {{"count", c.count}, {"mean", c.mean}, {"p50", c.p50}, {"p99", c.p99}, {"max", c.max}};
   return j;
 }
 

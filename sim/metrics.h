@@ -58,6 +58,7 @@ class Metrics {
   long speed_caps_ = 0, changes_vetoed_ = 0;
   long cav_predictions_by_plan_ = 0, cav_predictions_by_regression_ = 0;  // measured window
   std::vector<double> period_ms_;  // every solve of a period together
+  std::vector<double> period_cpu_ms_;  // the same, CPU time of the solving thread
   std::map<std::string, std::vector<double>> solve_ms_;
 };
 

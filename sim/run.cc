@@ -63,6 +63,7 @@ nlohmann::json RunMetricsJson(const ClosedLoop& loop, const SimulationSettings& 
   m["backend"] = loop.backend_name();
   m["seed"] = settings.run.seed;
   m["lane_changes_refused"] = loop.lane_changes_refused();
+  m["faults"] = loop.FaultsJson();
   m["collisions"] = CollisionsJson(loop.collisions());
   m.update(loop.safety().Json());
   m.update(AttemptOutcomesJson(SummarizeAttempts(loop.events().attempts(), settings.run.warmup)));

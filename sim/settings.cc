@@ -27,7 +27,7 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(traffic.penetration >= 0 && traffic.penetration <= 1)) return fail("traffic.penetration: must be in [0, 1]");
   if (!(traffic.hdv_speed > 0)) return fail("traffic.hdv_speed: must be > 0");
   if (!(traffic.hdv_sigma >= 0 && traffic.hdv_sigma <= 1)) return fail("traffic.hdv_sigma: must be in [0, 1]");
-  if (!cav.IsValid(why) || !control.IsValid(why)) return false;
+  if (!cav.IsValid(why) || !control.IsValid(why) || !faults.IsValid(why)) return false;
   return true;
 }
 
@@ -99,6 +99,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.margins.accel = c.Number("control.margins.accel", k.margins.accel);
   k.margins.lane = c.Number("control.margins.lane", k.margins.lane);
   k.time_limit_ms = c.Number("control.time_limit_ms", k.time_limit_ms);
+  k.fallback_previous_plan = c.Boolean("control.fallback_previous_plan", k.fallback_previous_plan);
   k.fallback_margin_scale = c.Number("control.fallback_margin_scale", k.fallback_margin_scale);
   k.fallback_decel = c.Number("control.fallback_decel", k.fallback_decel);
   k.fallback_return_gap = c.Number("control.fallback_return_gap", k.fallback_return_gap);
@@ -124,6 +125,13 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   m.follower_tau = c.Number("control.safety.follower_tau", m.follower_tau);
   m.follower_decel = c.Number("control.safety.follower_decel", m.follower_decel);
   m.sim_step = s.run.step;
+
+  FaultSettings& f = s.faults;
+  f.solver_failure = c.Number("faults.solver_failure", f.solver_failure);
+  f.solver_timeout = c.Number("faults.solver_timeout", f.solver_timeout);
+  f.vehicle_removal = c.Number("faults.vehicle_removal", f.vehicle_removal);
+  f.removal_range = c.Number("faults.removal_range", f.removal_range);
+  f.lane_change_drop = c.Number("faults.lane_change_drop", f.lane_change_drop);
 
   std::string why;
   if (!s.IsValid(&why)) throw config::ConfigError(why);

@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "control/settings.h"
+#include "sim/fault_settings.h"
 #include "sim/sumo_outputs.h"
 
 namespace overtake::sim {
@@ -51,6 +52,7 @@ struct SimulationSettings {
   TrafficSettings traffic;
   control::CavSettings cav;
   control::ControlSettings control;
+  FaultSettings faults;
 
   bool IsValid(std::string* why) const;
 };

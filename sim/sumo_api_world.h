@@ -117,6 +117,8 @@ class SumoApiWorld : public SumoWorld {
     Api::Vehicle::changeLaneRelative(id, 1, duration);
   }
 
+  void Remove(const std::string& id) override { Api::Vehicle::remove(id); }
+
   bool IsCav(const std::string& id) const override {
     auto it = info_.find(id);
     return it != info_.end() && it->second.cav;

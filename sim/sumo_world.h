@@ -54,6 +54,8 @@ class SumoWorld {
   // arithmetic gives NaN in some states (maximumSafeStopSpeedEuler assertion, SIGABRT).
   // Lane-change mode 0 discards that evaluation's result anyway.
   virtual void HoldOpposite(const std::string& id, double duration) = 0;
+  // Takes a vehicle off the road at once (a fault: faults.vehicle_removal).
+  virtual void Remove(const std::string& id) = 0;
   // Shows a CAV's state in the GUI; nothing without one (the simulation is the same).
   virtual void ShowCav(const std::string& /*id*/, CavShown /*state*/) {}
 

@@ -70,6 +70,7 @@ const std::vector<MetricColumn>& MetricColumns() {
       {"solve_p99_ms", "timing", "/solve/p99", "MPC solve time, 99th percentile (ms)"},
       {"solve_max_ms", "timing", "/solve/max", "MPC solve time, max (ms)"},
       {"period_solve_p99_ms", "timing", "/period_solve_ms/p99", "all solves of a period, 99th percentile (ms)"},
+      {"period_cpu_p99_ms", "timing", "/period_cpu_ms/p99", "all solves of a period in CPU time, 99th percentile (ms)"},
       {"wall_s", "timing", "/wall_s", "wall time of the run (s)"},
       {"real_time_factor", "timing", "/real_time_factor", "simulated s per wall s"},
   };

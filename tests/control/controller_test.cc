@@ -167,6 +167,9 @@ TEST(Controller, WarmStartAfterAPlanAndFallbackWithoutOne) {
   raw->statuses = {solvers::Status::kOptimal,    solvers::Status::kOptimal,    solvers::Status::kInfeasible,
                    solvers::Status::kInfeasible, solvers::Status::kInfeasible, solvers::Status::kOptimal};
   ControlSettings cs;
+  // The fake's "infeasible" after a feasible plan is one no exact backend returns: the shifted
+  // plan still satisfies (C1)-(C4). Stage 0 is off here (its own test below).
+  cs.fallback_previous_plan = false;
   Controller controller(std::move(fake), cs);
   formulation::Instance in;
   in.ego.v = 10;
@@ -183,6 +186,44 @@ TEST(Controller, WarmStartAfterAPlanAndFallbackWithoutOne) {
   ASSERT_EQ(raw->had_warm_start.size(), 6u);
   EXPECT_EQ(raw->had_warm_start, (std::vector<bool>{false, true, true, false, false, false}));
   EXPECT_DOUBLE_EQ(raw->seen[3].margins.nominal, cs.margins.nominal * cs.fallback_margin_scale);
+}
+
+// Fallback stage 0: a solve that fails (error, or a limit without a plan) keeps the previous
+// plan, shifted by one period each time, while it passes the feasibility check on the
+// current instance; once it fails the check, stage 1 and 2 decide as before.
+TEST(Controller, FallbackFollowsThePreviousPlanWhileItStaysFeasible) {
+  auto fake = std::make_unique<FakeBackend>();
+  FakeBackend* raw = fake.get();
+  raw->statuses = {solvers::Status::kOptimal, solvers::Status::kError};  // then errors only
+  ControlSettings cs;
+  Controller controller(std::move(fake), cs);
+  formulation::Instance in;
+  in.ego.v = 10;
+  const Decision d1 = controller.Decide("c", in);  // the fake's plan: u = 9, 8, 7, ... (1 m/s per step)
+  ASSERT_EQ(d1.fallback, FallbackKind::kNone);
+  const Decision d2 = controller.Decide("c", in);  // error: u(2..H) of d1's plan
+  EXPECT_EQ(d2.fallback, FallbackKind::kPrevious);
+  EXPECT_EQ(d2.plan, PlanKind::kPaper);
+  EXPECT_EQ(d2.solution.status, solvers::Status::kError);
+  EXPECT_DOUBLE_EQ(d2.target_speed, 8.0);
+  EXPECT_EQ(d2.target_lane, 0);
+  EXPECT_EQ(raw->seen.size(), 2u) << "stage 0 needs no re-solve";
+  const Decision d3 = controller.Decide("c", in);  // shifted once more
+  EXPECT_EQ(d3.fallback, FallbackKind::kPrevious);
+  EXPECT_DOUBLE_EQ(d3.target_speed, 7.0);
+  // A standing vehicle 12 m ahead: the shifted plan (7 m/s braking by 1 m/s per step) runs
+  // into it, so (C1) fails; the relaxed re-solve errs as well, and the braking rule decides.
+  formulation::Vehicle stopped;
+  stopped.lane = 0;
+  stopped.s.assign(in.horizon + 1, in.ego.s + 12);
+  stopped.v.assign(in.horizon + 1, 0.0);
+  formulation::Instance blocked = in;
+  blocked.vehicles = {stopped};
+  const Decision d4 = controller.Decide("c", blocked);
+  EXPECT_EQ(d4.fallback, FallbackKind::kBrake);
+  EXPECT_EQ(raw->seen.size(), 5u) << "the period's solve and the relaxed re-solve";
+  // The previous plan is gone after the braking rule: a later error falls through to it again.
+  EXPECT_EQ(controller.Decide("c", in).fallback, FallbackKind::kBrake);
 }
 
 TEST(Controller, ShiftPlan) {

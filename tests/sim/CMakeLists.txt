@@ -12,6 +12,9 @@ if(TARGET overtake_sim)
                         LIBS overtake::control LABELS sumo TIMEOUT 180)
   # Plan sharing: a follower braking on its leader's plan, two CAVs contending for one stretch (about 5 s).
   overtake_add_cli_test(sim_plan_sharing_scenes_test SOURCES plan_sharing_scenes_test.cc LABELS sumo TIMEOUT 120)
+  # Faults in the loop: failing and timed-out solves, vanishing vehicles, lost and late V2V,
+  # an infeasible first period, dropped lane changes (about 2 min).
+  overtake_add_cli_test(sim_faults_in_loop_test SOURCES faults_in_loop_test.cc LABELS sumo TIMEOUT 600)
   # SUMO's own outputs read by sumo-tools, run.sumocfg accepted by sumo (about 10 s).
   overtake_add_cli_test(sim_sumo_formats_test SOURCES sumo_formats_test.cc LABELS sumo TIMEOUT 180)
   # --gui under Xvfb: screenshots and the same metrics as in process (label gui; skips without
