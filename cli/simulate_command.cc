@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "config/config.h"
+#include "io/output_folder.h"
 #include "sim/run.h"
 #include "solvers/settings.h"
 
@@ -61,6 +62,8 @@ int RunSimulate(const SimulateArgs& args) {
   } catch (const config::ConfigError& e) {  // a bad key or value in the config or a --set
     return Failed(e, kExitUsage);
   } catch (const solvers::SettingsError& e) {  // a bad backend name or backend setting
+    return Failed(e, kExitUsage);
+  } catch (const io::OutputFolderError& e) {  // --out or --dump-instances holds other files
     return Failed(e, kExitUsage);
   } catch (const std::exception& e) {  // the run itself failed (SUMO, netconvert, I/O)
     return Failed(e, kExitFailed);

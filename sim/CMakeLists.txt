@@ -5,7 +5,7 @@
 overtake_add_library(overtake_sim_core overtake::sim_core
   SOURCES settings.cc events.cc collisions.cc metrics.cc run_outputs.cc demand.cc vehicle_types.cc
           safety_measures.cc attempt_outcomes.cc sumo_ssm.cc sumo_outputs.cc sumo_options.cc
-          gui_settings.cc
+          gui_settings.cc run_folder.cc
   DEPS overtake::control overtake::config overtake::io nlohmann_json::nlohmann_json)
 
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)

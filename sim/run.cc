@@ -16,7 +16,9 @@
 #include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/number_text.h"
+#include "io/output_folder.h"
 #include "sim/attempt_outcomes.h"
+#include "sim/run_folder.h"
 #include "sim/run_outputs.h"
 #include "sim/safety_measures.h"
 #include "sim/sumo_options.h"
@@ -81,6 +83,22 @@ void AddSumoCrossCheck(const std::filesystem::path& out, const SimulationSetting
       settings.run.warmup);
 }
 
+// Refuses (io::OutputFolderError) a run or dump folder with files a run does not write, before
+// anything is touched; then clears an earlier run's files there, temporaries of a killed run
+// included, so that this run starts from scratch.
+void PrepareRunFolders(const std::filesystem::path& out, const std::string& dump_instances) {
+  const std::filesystem::path dump = dump_instances;
+  const auto run_entry = [&](const std::string& name) {
+    // A dump folder inside the run folder is the dump folder's own business.
+    if (!dump.empty() && (out / name).lexically_normal() == dump.lexically_normal()) return io::EntryKind::kKept;
+    return ClassifyRunFolderEntry(name);
+  };
+  io::CheckOutputFolder(out, run_entry, "overtake simulate");
+  if (!dump.empty()) io::CheckOutputFolder(dump, ClassifyDumpFolderEntry, "overtake simulate --dump-instances");
+  io::ClearOwnedEntries(out, run_entry);
+  if (!dump.empty()) io::ClearOwnedEntries(dump, ClassifyDumpFolderEntry);
+}
+
 }  // namespace
 
 RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
@@ -90,6 +108,7 @@ RunSummary RunSimulation(config::Config& config, const RunOptions& options) {
   config.RequireAllKnown();
 
   const std::filesystem::path out = options.out;
+  PrepareRunFolders(out, options.dump_instances);
   std::filesystem::create_directories(out);
   const std::string budget = TimeBudgetNote(config, settings, std::string(backend->name()));
   if (options.progress) std::cerr << "simulate: " << budget.substr(2);

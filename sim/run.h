@@ -10,8 +10,8 @@
 namespace overtake::sim {
 
 struct RunOptions {
-  std::filesystem::path out;            // run folder (created)
-  std::filesystem::path dump_instances; // folder for overtake-miqp/1 instances ("" = none)
+  std::filesystem::path out;            // run folder (created; an earlier run's files in it are replaced)
+  std::filesystem::path dump_instances; // folder for overtake-miqp/1 instances ("" = none), cleared like `out`
   int dump_every = 1;                   // dump every N-th solve
   bool progress = true;                 // progress line on stderr
   GuiOptions gui;                       // --gui: the same loop driving sumo-gui (sim/sumo_world.h)
@@ -26,8 +26,11 @@ struct RunSummary {
 // Reads the settings from `config` (unknown keys are an error), builds the road into
 // DIR/network, runs SUMO and the CAV controllers, and writes DIR/config.toml, run.sumocfg,
 // metrics.json, timing.json, events.csv, solves.csv, trajectories.csv (and SUMO's own
-// outputs of sim.sumo_outputs). Throws on failure; files already in DIR are only replaced by
-// complete new ones.
+// outputs of sim.sumo_outputs), metrics.json last: a folder with metrics.json is complete.
+// DIR (and the dump folder) must be missing, empty or an earlier run's (sim/run_folder.h):
+// otherwise io::OutputFolderError before anything is written; an earlier run's files, and a
+// killed run's temporaries, are removed first, so that no file of it is mixed with this run's.
+// Throws on failure.
 RunSummary RunSimulation(config::Config& config, const RunOptions& options);
 
 }  // namespace overtake::sim

@@ -76,19 +76,22 @@ TEST(SweepEndToEnd, RunsResumesAndReports) {
 TEST(SweepEndToEnd, AFailingPointIsListedAndRerunWhenResumed) {
   const fs::path sweep = WriteSweep("fail", "\"cav.mode\" = [\"single\", \"global\"]\n");
   const fs::path out = TempRoot() / "fail";
-  // A file where the run wants its network/ folder: that run fails, the other does not.
+  // A file no run writes in one point's folder: that run refuses the folder (exit 2) and
+  // fails, the other does not.
   fs::create_directories(out / "runs" / "mode=global");
-  std::ofstream(out / "runs" / "mode=global" / "network") << "in the way\n";
+  std::ofstream(out / "runs" / "mode=global" / "notes.txt") << "in the way\n";
   const std::string args = "sweep --config '" + sweep.string() + "' --out '" + out.string() + "' --jobs 2";
   EXPECT_EQ(Overtake(args, "fail"), 1);
   const std::string err = ReadFile(TempRoot() / "fail.err");
   EXPECT_NE(err.find("mode=global: failed"), std::string::npos) << err;
+  EXPECT_EQ(ReadFile(out / "runs" / "mode=global" / "notes.txt"), "in the way\n");
+  EXPECT_NE(ReadFile(out / "runs" / "mode=global" / "simulate.log").find("holds notes.txt"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "runs" / "mode=single" / "metrics.json"));
   nlohmann::json manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
   EXPECT_EQ(manifest["points"][0]["status"], "ran");
   EXPECT_EQ(manifest["points"][1]["status"], "failed");
 
-  fs::remove(out / "runs" / "mode=global" / "network");
+  fs::remove(out / "runs" / "mode=global" / "notes.txt");
   EXPECT_EQ(Overtake(args, "fail2"), 0) << ReadFile(TempRoot() / "fail2.err");
   manifest = nlohmann::json::parse(ReadFile(out / "sweep.json"));
   EXPECT_EQ(manifest["points"][0]["status"], "skipped");

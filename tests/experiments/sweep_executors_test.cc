@@ -73,9 +73,10 @@ TEST(SweepExecutors, AFailingPointUnderGnuParallelIsListedAndTheOthersStay) {
   if (!HasParallel()) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
   const fs::path sweep = ts::WriteTinySweep(Scratch(), "fail", "\"cav.mode\" = [\"single\", \"global\"]\n", 10);
   const fs::path out = Scratch() / "fail";
-  // A file where the run wants its network/ folder: that run fails, the other does not.
+  // A file no run writes in one point's folder: that run refuses the folder (exit 2) and
+  // fails, the other does not.
   fs::create_directories(out / "runs" / "mode=global");
-  std::ofstream(out / "runs" / "mode=global" / "network") << "in the way\n";
+  std::ofstream(out / "runs" / "mode=global" / "notes.txt") << "in the way\n";
   const BinaryRun r = Sweep("fail", sweep, out, "--jobs 2 --executor parallel");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("mode=global: failed"), std::string::npos) << r.err;
