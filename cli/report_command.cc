@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
@@ -46,6 +47,8 @@ int ReportRun(const fs::path& dir, const std::string& direction) {
 int RunReport(const ReportArgs& args) {
   try {
     const fs::path dir = args.dir;
+    if (!fs::exists(dir)) throw std::runtime_error(args.dir + ": no such folder");
+    if (!fs::is_directory(dir)) throw std::runtime_error(args.dir + ": not a folder (expected a sweep or run folder)");
     if (fs::exists(dir / "sweep.json")) return ReportSweep(dir);
     if (fs::exists(dir / "metrics.json")) return ReportRun(dir, args.direction);
     std::cerr << "overtake report: " << args.dir << ": neither a sweep folder (sweep.json) nor a run folder (metrics.json)\n";

@@ -12,6 +12,7 @@
 #include "experiments/sweep/sweep_manifest.h"
 #include "io/atomic_file.h"
 #include "io/number_text.h"
+#include "io/output_folder.h"
 
 namespace overtake::experiments {
 namespace {
@@ -45,6 +46,18 @@ FigureSettings FigureSettingsFromRun(const SweepManifest& m, const fs::path& run
   return settings;
 }
 
+bool EndsWith(const std::string& name, const std::string& tail) {
+  return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// What DIR/report/ may hold: what a report writes there (its tables, figures with their
+// scripts and data, gnuplot logs); an earlier report's files are replaced.
+io::EntryKind ClassifyReportEntry(const std::string& name) {
+  for (const char* tail : {".png", ".svg", ".gp", ".dat", ".gp.log"})
+    if (EndsWith(name, tail)) return io::EntryKind::kOwned;
+  return name == "report.md" || name == "aggregate.csv" ? io::EntryKind::kOwned : io::EntryKind::kForeign;
+}
+
 }  // namespace
 
 int WriteSweepSummary(const fs::path& sweep_dir) {
@@ -56,10 +69,12 @@ int WriteSweepSummary(const fs::path& sweep_dir) {
 
 SweepReportSummary WriteSweepReport(const fs::path& sweep_dir) {
   const SweepManifest manifest = ReadSweepManifest(sweep_dir / "sweep.json");
+  const fs::path report_dir = sweep_dir / "report";
+  io::CheckOutputFolder(report_dir, ClassifyReportEntry, "overtake report");
   const SweepTable table = ReadSweepTable(sweep_dir, manifest);
   WriteSummaryCsv(sweep_dir / "summary.csv", table);
   const SeedAggregate aggregate = AggregateOverSeeds(table);
-  const fs::path report_dir = sweep_dir / "report";
+  io::ClearOwnedEntries(report_dir, ClassifyReportEntry);
   fs::create_directories(report_dir);
   WriteAggregateCsv(report_dir / "aggregate.csv", aggregate);
 

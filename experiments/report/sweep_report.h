@@ -19,6 +19,8 @@ struct SweepReportSummary {
 // Writes DIR/summary.csv only (what `overtake sweep` does after its runs); returns rows.
 int WriteSweepSummary(const std::filesystem::path& sweep_dir);
 
+// The whole report. DIR/report/ must be missing, empty or an earlier report's (its files are
+// replaced): a file no report writes there is io::OutputFolderError before anything is written.
 SweepReportSummary WriteSweepReport(const std::filesystem::path& sweep_dir);
 
 }  // namespace overtake::experiments

@@ -3,10 +3,23 @@
 #include "experiments/sweep/grid.h"
 #include "experiments/sweep/point_validation.h"
 #include "experiments/sweep/sweep_spec.h"
+#include "io/output_folder.h"
 
 namespace overtake::experiments {
+namespace {
+
+// What a sweep folder may hold: what a sweep and its report write (kept: runs/ is how a
+// sweep resumes). Anything else means DIR is not a sweep folder.
+io::EntryKind ClassifySweepEntry(const std::string& name) {
+  for (const char* kept : {"sweep.json", "summary.csv", "runs", "parallel", "slurm", "report"})
+    if (name == kept) return io::EntryKind::kKept;
+  return io::EntryKind::kForeign;
+}
+
+}  // namespace
 
 SweepPlan PlanSweep(const std::filesystem::path& sweep_file, const std::filesystem::path& out) {
+  io::CheckOutputFolder(out, ClassifySweepEntry, "overtake sweep");
   SweepPlan plan;
   SweepManifest& m = plan.manifest;
   m.spec = ReadSweepSpec(sweep_file);
@@ -28,6 +41,8 @@ SweepPlan PlanSweep(const std::filesystem::path& sweep_file, const std::filesyst
 }
 
 void PrepareSweepFolder(const SweepPlan& plan, const std::filesystem::path& out) {
+  // A sweep killed while writing sweep.json, summary.csv or a job list left temporaries.
+  for (const std::filesystem::path& dir : {out, out / "parallel", out / "slurm"}) io::RemoveTemporaries(dir);
   std::filesystem::create_directories(out);
   for (std::size_t i : plan.todo) PreparePointFolder(plan.commands[i]);
   WriteSweepManifest(out / "sweep.json", plan.manifest);

@@ -17,11 +17,15 @@ struct SweepPlan {
 };
 
 // Reads the sweep file, expands and validates its grid (SweepError naming the point and the
-// key), and looks at DIR/runs/ for earlier results. Writes nothing.
+// key), and looks at DIR/runs/ for earlier results. Writes nothing. DIR must be missing,
+// empty or a sweep folder (sweep.json, summary.csv, runs/, parallel/, slurm/, report/):
+// anything else there is io::OutputFolderError.
 SweepPlan PlanSweep(const std::filesystem::path& sweep_file, const std::filesystem::path& out);
 
-// Creates DIR and the folders of the points still to run (with their point.json) and writes
-// DIR/sweep.json.
+// Removes the temporaries a killed sweep left in DIR, DIR/parallel and DIR/slurm (one sweep
+// per folder at a time), creates DIR and the folders of the points still to run (with their
+// point.json) and writes DIR/sweep.json. A point folder's own leftovers are cleared by its
+// run (sim/run_folder.h).
 void PrepareSweepFolder(const SweepPlan& plan, const std::filesystem::path& out);
 
 }  // namespace overtake::experiments
