@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/exit_with_parent.h"
 #include "cli/run_app.h"
 #include "cli/simulate_forwarder.h"
 #include "cli/version.h"
@@ -21,6 +22,7 @@ std::string VersionText() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  overtake::cli::ExitWithParentIfAsked();
   CLI::App app{"overtake: cooperative bidirectional overtaking MI-MPC toolkit"};
   app.set_version_flag("--version", VersionText());
   app.require_subcommand(1);

@@ -4,9 +4,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/exit_with_parent.h"
 #include "cli/run_app.h"
 
 int main(int argc, char** argv) {
+  overtake::cli::ExitWithParentIfAsked();
   CLI::App app{"overtake simulate: one closed-loop SUMO run", "overtake"};
   app.require_subcommand(1);
   overtake::cli::AddSimulateCommand(app);

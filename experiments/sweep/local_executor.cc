@@ -32,7 +32,7 @@ std::vector<PointResult> RunLocally(const std::vector<PointCommand>& commands, c
       const std::size_t i = todo[next++];
       Redirects redirects;
       redirects.err = commands[i].folder / "simulate.log";
-      const pid_t pid = StartProcess(commands[i].Argv(settings.binary), redirects);
+      const pid_t pid = StartProcess(commands[i].Argv(settings.binary), redirects, {kExitWithParentEnv});
       if (pid < 0) {
         results[i].status = PointStatus::kFailed;
         results[i].exit_code = 127;

@@ -88,7 +88,9 @@ std::vector<PointResult> RunWithParallel(const std::vector<PointCommand>& comman
   redirects.out = settings.dir / "parallel.log";
   redirects.err = redirects.out;
   // The job lines are POSIX shell; without this GNU parallel would use the user's $SHELL.
-  const pid_t pid = StartProcess(ParallelArgv(settings), redirects, {"PARALLEL_SHELL=/bin/sh"});
+  // GNU parallel dies with the sweep, and its jobs with it (kExitWithParentEnv).
+  const pid_t pid = StartProcess(KilledWithThisProcess(ParallelArgv(settings)), redirects,
+                                 {"PARALLEL_SHELL=/bin/sh", kExitWithParentEnv});
   int parallel_exit = 127;
   if (pid > 0) {
     bool running = true;

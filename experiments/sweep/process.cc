@@ -79,6 +79,14 @@ std::optional<std::filesystem::path> FindProgram(const std::string& name) {
   return std::nullopt;
 }
 
+std::vector<std::string> KilledWithThisProcess(std::vector<std::string> argv) {
+  const std::optional<std::filesystem::path> setpriv = FindProgram("setpriv");
+  // A program that cannot run is left to posix_spawn, which says why.
+  if (!setpriv || argv.empty() || ::access(argv[0].c_str(), X_OK) != 0) return argv;
+  argv.insert(argv.begin(), {setpriv->string(), "--pdeathsig", "KILL", "--"});
+  return argv;
+}
+
 int ExitCodeOf(int wait_status) {
   return WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -WTERMSIG(wait_status);
 }

@@ -20,6 +20,16 @@ struct Redirects {
   std::filesystem::path err;                // truncated
 };
 
+// In the environment of every run a sweep starts (and of GNU parallel, which passes it on):
+// the run dies with its parent (cli/exit_with_parent.h), so that a killed sweep leaves no
+// run going.
+inline constexpr const char* kExitWithParentEnv = "OVERTAKE_EXIT_WITH_PARENT=1";
+
+// argv run under `setpriv --pdeathsig KILL` (util-linux), which kills it when this process
+// dies: for a program that cannot ask for it itself (GNU parallel). argv as it is when
+// setpriv is not installed.
+std::vector<std::string> KilledWithThisProcess(std::vector<std::string> argv);
+
 // Starts argv[0] (a path; see FindProgram) with the parent's environment plus `extra_env`
 // ("NAME=value" entries, which win over the parent's). Returns the pid, or -errno.
 pid_t StartProcess(const std::vector<std::string>& argv, const Redirects& redirects,
