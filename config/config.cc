@@ -1,5 +1,6 @@
 #include "config/config.h"
 
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -74,6 +75,9 @@ Config Config::FromString(std::string_view toml_text, const std::string& source)
 }
 
 Config Config::FromFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  // An ifstream opens a folder and reads it as empty: that would be a config of defaults.
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path.string() + ": is a folder; expected a TOML config file");
   std::ifstream file(path);
   if (!file) throw ConfigError(path.string() + ": cannot open config file");
   std::ostringstream text;

@@ -257,8 +257,13 @@ Instance ParseInstance(std::string_view text) {
 }
 
 Instance ReadInstanceFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InstanceError(path.string() + ": is a folder; expected an overtake-miqp/1 JSON file");
+  }
+  if (!std::filesystem::exists(path, ec)) throw InstanceError(path.string() + ": no such file");
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw InstanceError(path.string() + ": cannot open file");
+  if (!file) throw InstanceError(path.string() + ": cannot open file (not readable)");
   std::ostringstream text;
   text << file.rdbuf();
   try {

@@ -246,7 +246,7 @@ TEST(InstanceValidationTest, FileErrorsNameTheFile) {
     ReadInstanceFile("/nonexistent/dir/x.json");
     ADD_FAILURE() << "accepted";
   } catch (const InstanceError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/dir/x.json: cannot open file");
+    EXPECT_STREQ(e.what(), "/nonexistent/dir/x.json: no such file");
   }
 }
 
