@@ -12,6 +12,7 @@
 #include "experiments/sweep/parallel_executor.h"
 #include "experiments/sweep/process.h"
 #include "tests/experiments/fake_simulate.h"
+#include "tests/support/gnu_parallel.h"
 #include "tests/support/temp_files.h"
 
 namespace {
@@ -55,6 +56,7 @@ TEST(Joblog, AReaderTakesOnlyCompleteNewLines) {
 class ParallelExecutor : public ::testing::Test {
  protected:
   void SetUp() override {
+    overtake::test_support::UseOwnParallelHome(Scratch());
     const auto program = ex::FindProgram("parallel");
     if (!program) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
     settings_ = {*program, overtake::test_support::WriteFakeSimulate(Scratch()), Scratch() / "sweep" / "parallel", 2,

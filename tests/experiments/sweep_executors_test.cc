@@ -11,6 +11,7 @@
 
 #include "experiments/sweep/joblog.h"
 #include "tests/experiments/sweep_results.h"
+#include "tests/support/gnu_parallel.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/temp_files.h"
 
@@ -29,7 +30,11 @@ BinaryRun Sweep(const std::string& name, const fs::path& sweep, const fs::path& 
   return ts::RunOvertake(Scratch(), name, "sweep --config '" + sweep.string() + "' --out '" + out.string() + "' " + flags);
 }
 
-bool HasParallel() { return std::system("command -v parallel > /dev/null 2>&1") == 0; }
+// GNU parallel here, with a state folder of this test's own (tests/support/gnu_parallel.h).
+bool HasParallel() {
+  ts::UseOwnParallelHome(Scratch());
+  return ts::HasGnuParallel();
+}
 
 TEST(SweepExecutors, GnuParallelGivesTheLocalExecutorsResults) {
   if (!HasParallel()) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
