@@ -20,6 +20,11 @@ io::EntryKind ClassifyRunFolderEntry(const std::string& name) {
   static constexpr std::array<std::string_view, 2> kKept = {"point.json", "simulate.log"};
   if (std::find(kOwned.begin(), kOwned.end(), name) != kOwned.end()) return io::EntryKind::kOwned;
   if (name == "space_time.png" || name == "space_time.svg") return io::EntryKind::kOwned;
+  // A core dump of a run that crashed (kernel.core_pattern "core", with ulimit -c set): the
+  // run's own leftover, cleared when the point is rerun.
+  if (name == "core" || (name.rfind("core.", 0) == 0 && name.size() > 5 &&
+                         std::all_of(name.begin() + 5, name.end(), [](unsigned char c) { return std::isdigit(c); })))
+    return io::EntryKind::kOwned;
   for (const SumoOutputFile& f : kSumoOutputFiles)
     if (name == f.file) return io::EntryKind::kOwned;
   if (std::find(kKept.begin(), kKept.end(), name) != kKept.end()) return io::EntryKind::kKept;

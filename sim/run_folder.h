@@ -10,9 +10,10 @@
 namespace overtake::sim {
 
 // Owned: every file or folder a run writes (config.toml, metrics.json, timing.json, the CSVs,
-// run.sumocfg, network/, SUMO's own outputs and logs, sumo-gui's files and gui/, and the
-// space-time figure `overtake report` draws there). Kept: the sweep's point.json and the
-// run's stderr, simulate.log (the sweep opens it before the run starts). Foreign: the rest.
+// run.sumocfg, network/, SUMO's own outputs and logs, sumo-gui's files and gui/, the
+// space-time figure `overtake report` draws there, a crashed run's core dump). Kept: the
+// sweep's point.json and the run's stderr, simulate.log (the sweep opens it before the run
+// starts). Foreign: the rest.
 io::EntryKind ClassifyRunFolderEntry(const std::string& name);
 
 // A --dump-instances folder: owned are dumped instances, "t<7 digits>_<cav>_<problem>.json"
