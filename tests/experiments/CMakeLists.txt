@@ -1,7 +1,7 @@
 # Sweep and report: unit tests (grid expansion, sweep-file errors, seed statistics,
 # aggregation, executor flags and scripts, progress; no SUMO), the sweep's flag checks on the
-# binary (unit), tiny end-to-end sweeps with the local and GNU parallel executors (label
-# sumo), and a sweep through a single-node Slurm cluster the test starts (label slurm).
+# binary (unit), tiny end-to-end sweeps with the local and GNU parallel executors, interrupted
+# sweeps and the same results across --jobs and executors (label sumo), and a sweep through a single-node Slurm cluster the test starts (label slurm).
 if(TARGET overtake_experiments)
   overtake_add_test(experiments_unit_test
     SOURCES sweep_spec_test.cc grid_test.cc point_validation_test.cc seed_statistics_test.cc aggregation_test.cc
@@ -12,6 +12,10 @@ if(TARGET overtake_experiments)
   overtake_add_cli_test(experiments_sweep_cli_test SOURCES sweep_cli_test.cc LABELS unit TIMEOUT 60)
   overtake_add_cli_test(experiments_sweep_sumo_test SOURCES sweep_end_to_end_test.cc LABELS sumo TIMEOUT 600)
   overtake_add_cli_test(experiments_sweep_executors_test SOURCES sweep_executors_test.cc LIBS overtake::experiments
+                        LABELS sumo TIMEOUT 600)
+  overtake_add_cli_test(experiments_sweep_interrupted_test SOURCES sweep_interrupted_test.cc
+                        LIBS overtake::experiments LABELS sumo TIMEOUT 600)
+  overtake_add_cli_test(experiments_sweep_determinism_test SOURCES sweep_determinism_test.cc
                         LABELS sumo TIMEOUT 600)
   overtake_add_cli_test(experiments_slurm_test SOURCES slurm_sweep_test.cc LABELS slurm TIMEOUT 600)
   # Where Slurm is not available the test calls GTEST_SKIP; CTest then reports it as skipped.
