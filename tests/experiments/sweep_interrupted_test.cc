@@ -98,18 +98,15 @@ TEST_P(SweepInterrupted, TheRerunGivesEveryResultOnceCompleteAndEqual) {
 
   const pid_t sweep = ts::StartSweep(SweepArgs(out, executor), Scratch() / (executor + "_" + cut.name + ".err"));
   ASSERT_GT(sweep, 0);
-  // In the middle of the target's run: its process is up and its CSV files are being written.
-  // It is stopped there (SIGSTOP), so that it cannot finish before the signal comes.
-  std::vector<pid_t> runs;
-  ASSERT_TRUE(ts::WaitUntil(
-      [&] {
-        runs = ts::ProcessesWithArgument(target.string());
-        return !runs.empty() && !ts::Temporaries(target).empty();
-      },
-      120))
+  // In the middle of the target's run: it is writing its CSV files, whose temporaries name
+  // its pid. It is stopped there (SIGSTOP) at once, so that it cannot finish before the signal.
+  pid_t writer = 0;
+  ASSERT_TRUE(ts::WaitUntil([&] { return (writer = ts::WriterOfATemporary(target)) > 0; }, 120))
       << "the run of " << kTarget << " never started";
-  for (pid_t run : runs) ::kill(run, SIGSTOP);
-  ASSERT_FALSE(fs::exists(target / "metrics.json")) << "the run of " << kTarget << " finished before it was stopped";
+  ::kill(writer, SIGSTOP);
+  const std::vector<pid_t> runs = ts::ProcessesWithArgument(target.string());
+  ASSERT_EQ(runs, std::vector<pid_t>{writer}) << "the run of " << kTarget << " finished before it was stopped";
+  ASSERT_FALSE(fs::exists(target / "metrics.json"));
   if (cut.whole_sweep) {
     ASSERT_EQ(::kill(sweep, SIGKILL), 0);
   } else {

@@ -70,6 +70,17 @@ inline bool WaitUntil(const std::function<bool()>& done, double timeout_s) {
   return true;
 }
 
+// The pid of a process writing an AtomicFile temporary directly in `dir` (its name ends in
+// the writer's pid), 0 when there is none: a cheap way to catch a run in the middle.
+inline pid_t WriterOfATemporary(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (io::IsTemporaryName(name)) return static_cast<pid_t>(std::stol(name.substr(name.rfind('.') + 1)));
+  }
+  return 0;
+}
+
 // The AtomicFile temporaries (`*.tmp.<pid>`) anywhere under `dir`.
 inline std::vector<std::filesystem::path> Temporaries(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> found;
