@@ -1,9 +1,9 @@
 // GNU parallel in tests: whether it is installed, and a state folder of the test's own.
 // GNU parallel keeps caches in $PARALLEL_HOME (default ~/.parallel), shared by every process
 // of the user: tmp/sshlogin/<host>/setpgrp_func is rewritten in place (no rename) by each
-// run, and each run removes tmp/sshlogin/<host>/loadavg when it exits. Two tests running
-// GNU parallel at once (ctest -j2) then read each other's half-written files, so every test
-// process points PARALLEL_HOME at its scratch folder before it starts GNU parallel.
+// run, and each run removes tmp/sshlogin/<host>/loadavg when it exits. So that two tests
+// running GNU parallel at once (ctest -j2) share none of it, every test process points
+// PARALLEL_HOME at its scratch folder before it starts GNU parallel.
 #pragma once
 
 #include <cstdlib>
