@@ -5,6 +5,7 @@
 // their wall-clock columns).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,10 @@ bool HasParallel() {
 
 TEST(SweepDeterminism, JobsAndExecutorsGiveTheSameResults) {
   const fs::path one = Sweep("local_jobs1", "--jobs 1");
+  for (const std::string& id : kPoints) {  // every point has controller decisions to compare
+    const std::string solves = ts::ReadTextFile(one / "runs" / id / "solves.csv");
+    EXPECT_GT(std::count(solves.begin(), solves.end(), '\n'), 10) << id;
+  }
   ts::ExpectSameResults(one, Sweep("local_jobs2", "--jobs 2"), kPoints);
   if (!HasParallel()) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
   ts::ExpectSameResults(one, Sweep("parallel_jobs1", "--jobs 1 --executor parallel"), kPoints);
