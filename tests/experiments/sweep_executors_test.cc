@@ -11,6 +11,7 @@
 
 #include "experiments/sweep/joblog.h"
 #include "tests/experiments/sweep_results.h"
+#include "tests/support/gnu_parallel.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/temp_files.h"
 
@@ -29,7 +30,11 @@ BinaryRun Sweep(const std::string& name, const fs::path& sweep, const fs::path& 
   return ts::RunOvertake(Scratch(), name, "sweep --config '" + sweep.string() + "' --out '" + out.string() + "' " + flags);
 }
 
-bool HasParallel() { return std::system("command -v parallel > /dev/null 2>&1") == 0; }
+// GNU parallel here, with a state folder of this test's own (tests/support/gnu_parallel.h).
+bool HasParallel() {
+  ts::UseOwnParallelHome(Scratch());
+  return ts::HasGnuParallel();
+}
 
 TEST(SweepExecutors, GnuParallelGivesTheLocalExecutorsResults) {
   if (!HasParallel()) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
@@ -73,9 +78,10 @@ TEST(SweepExecutors, AFailingPointUnderGnuParallelIsListedAndTheOthersStay) {
   if (!HasParallel()) GTEST_SKIP() << "GNU parallel is not installed (Debian package parallel)";
   const fs::path sweep = ts::WriteTinySweep(Scratch(), "fail", "\"cav.mode\" = [\"single\", \"global\"]\n", 10);
   const fs::path out = Scratch() / "fail";
-  // A file where the run wants its network/ folder: that run fails, the other does not.
+  // A file no run writes in one point's folder: that run refuses the folder (exit 2) and
+  // fails, the other does not.
   fs::create_directories(out / "runs" / "mode=global");
-  std::ofstream(out / "runs" / "mode=global" / "network") << "in the way\n";
+  std::ofstream(out / "runs" / "mode=global" / "notes.txt") << "in the way\n";
   const BinaryRun r = Sweep("fail", sweep, out, "--jobs 2 --executor parallel");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("mode=global: failed"), std::string::npos) << r.err;
