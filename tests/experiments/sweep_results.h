@@ -33,10 +33,11 @@ inline std::filesystem::path WriteTinySweep(const std::filesystem::path& dir, co
 }
 
 // A column measured on the clock, which differs between any two runs of the same point:
-// in summary.csv the timing.json columns (solve times, wall time, real-time factor), in
+// in summary.csv the timing.json columns (solve times wall and CPU, wall time, real-time factor), in
 // solves.csv the solve and period times (ms, fallback_ms, period_ms, period_cpu_ms).
 inline bool IsClockColumn(const std::string& name) {
-  return name.rfind("solve_", 0) == 0 || name.rfind("period_solve_", 0) == 0 || name == "wall_s" ||
+  return name.rfind("solve_", 0) == 0 || name.rfind("period_solve_", 0) == 0 ||
+         name.rfind("period_cpu_", 0) == 0 || name == "wall_s" ||
          name == "real_time_factor" || name == "ms" || name == "fallback_ms" || name == "period_ms" ||
          name == "period_cpu_ms";
 }
