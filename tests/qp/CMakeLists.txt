@@ -7,7 +7,7 @@ set(QP_TEST_LIBS overtake_qp_test_support overtake::qp overtake::nlp)
 
 overtake_add_test(qp_active_set_vs_ipopt_test SOURCES active_set_vs_ipopt_test.cc LIBS ${QP_TEST_LIBS}
   LABELS unit TIMEOUT 60)
-overtake_add_test(qp_warm_start_test SOURCES warm_start_test.cc LIBS ${QP_TEST_LIBS} LABELS unit TIMEOUT 60)
+overtake_add_test(qp_warm_start_test SOURCES warm_start_test.cc sibling_cache_test.cc LIBS ${QP_TEST_LIBS} LABELS unit TIMEOUT 60)
 overtake_add_test(qp_active_set_unit_test SOURCES active_set_unit_test.cc LIBS ${QP_TEST_LIBS}
   LABELS unit TIMEOUT 60)
 overtake_add_test(qp_no_allocation_test SOURCES no_allocation_test.cc LIBS ${QP_TEST_LIBS} LABELS unit TIMEOUT 60)

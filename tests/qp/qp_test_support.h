@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
 
 #include "solvers/nlp/ipopt_qp.h"
 #include "solvers/qp/active_set_solver.h"
@@ -37,6 +39,32 @@ inline void ExpectKkt(const QpProblem& problem, const QpResult& result, const st
   EXPECT_LE(e.stationarity, kKktTolerance) << where;
   EXPECT_LE(e.complementarity, kKktTolerance) << where;
   EXPECT_LE(e.dual_sign, kKktTolerance) << where;
+}
+
+// Same status and objective; for positive definite P (unique minimizer) the same x.
+inline void ExpectSameAnswer(const QpProblem& problem, const QpResult& warm, const QpResult& cold,
+                             const std::string& where) {
+  ASSERT_EQ(warm.status, cold.status) << where << ": warm " << warm.BriefReport() << " cold " << cold.BriefReport();
+  if (cold.status != QpStatus::kOptimal) return;
+  EXPECT_LE(RelativeGap(warm.objective, cold.objective), 1e-9) << where;
+  ExpectKkt(problem, warm, where);
+  const bool unique = Eigen::LLT<Eigen::MatrixXd>(problem.P).info() == Eigen::Success && problem.P.norm() > 0.0;
+  if (unique) {
+    EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-7 * std::max(1.0, cold.x.lpNorm<Eigen::Infinity>()))
+        << where;
+  }
+}
+
+// The parent: every row with probability 1/2 switched off (both bounds infinite).
+inline QpProblem Parent(const QpProblem& child, std::mt19937_64& rng) {
+  QpProblem parent = child;
+  for (int r = 0; r < parent.num_rows(); ++r) {
+    if (rng() % 2 == 0) {
+      parent.row_lower(r) = -kInfinity;
+      parent.row_upper(r) = kInfinity;
+    }
+  }
+  return parent;
 }
 
 }  // namespace overtake::qp::testing
