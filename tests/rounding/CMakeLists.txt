@@ -1,7 +1,7 @@
 # Rounding-specific tests of `ipopt-round` / `nlopt-round` (the generic backend suite is tests/backends/).
 if(TARGET overtake_rounding)
   overtake_add_test(rounding_unit_test
-    SOURCES rounding_unit_test.cc
+    SOURCES rounding_unit_test.cc rounding_quality_test.cc
     LIBS overtake::rounding overtake::solvers overtake::test_support
     LABELS unit TIMEOUT 120)
   # Every instance of data/instances against bnb: bound <= optimum, plans feasible, statuses.
