@@ -25,3 +25,10 @@ overtake_add_test(qp_path_agreement_test
   LIBS overtake::solvers overtake::test_support
   LABELS unit
   TIMEOUT 300)
+
+# Independent oracles at unit speed (a few seconds): a slice of the exact agreement suite on
+# hard scenes with bound certificates, and plans against hand-computed margins.
+overtake_add_test(backend_oracles_test
+  SOURCES exact_slice_test.cc margin_in_plans_test.cc
+  LIBS overtake::solvers overtake::test_support
+  LABELS unit TIMEOUT 120)
