@@ -150,6 +150,16 @@ TEST(SafeDistance, FollowerComfortGapGrowsWithClosingSpeed) {
   EXPECT_DOUBLE_EQ(FollowerComfortGap(0, 10, m), m.min_gap);
 }
 
+TEST(SafeDistance, FollowerComfortGapByHand) {
+  // Defaults τ = 1, b_f = 4.5, Δt = 0.1, b_e = 9, g_min = 2.5; v_f = 15, v_l = 10:
+  // τ b_f = 4.5, v_f - b_f Δt + τ b_f = 15 - 0.45 + 4.5 = 19.05,
+  // g = (19.05² - 4.5² - 10²·4.5/9) / (2·4.5) = (362.9025 - 20.25 - 50) / 9 = 32.516944..., + 2.5.
+  const SafetyModel m;
+  EXPECT_NEAR(FollowerComfortGap(15, 10, m), 292.6525 / 9 + 2.5, 1e-9);
+  // v_f = 5, v_l = 15: 9.05² - 20.25 - 112.5 < 0, so only the standstill gap is left.
+  EXPECT_DOUBLE_EQ(FollowerComfortGap(5, 15, m), 2.5);
+}
+
 TEST(SafetyShield, VetoesACutInAndCapsSpeedBehindASlowLeader) {
   ControlSettings settings;
   Situation s;
