@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,15 +18,19 @@ namespace overtake::testing {
 // doubled: two exact backends may each be off by one gap in opposite directions.
 inline double AgreementTolerance(double objective) { return 2.0 * (1e-6 + 1e-6 * std::abs(objective)); }
 
-// `enum` over every lane sequence, without a time limit: the reference optimum for H <= 12. Its
+// `enum` over lane sequences with at most `max_switches` switches, without a time limit. Its
 // gap tolerances are docs/formulation.md's, written here rather than taken from the defaults
-// that `bnb` shares (solvers/search_limits.h), so that a wrong default cannot reach the reference.
+// that `bnb` shares (solvers/search_limits.h), so that a wrong default cannot reach a reference.
+inline std::unique_ptr<solvers::Backend> ReferenceEnumeration(int max_switches) {
+  return solvers::Create("enum", {{"max_switches", std::to_string(max_switches)},
+                                  {"time_limit_ms", "1e9"},
+                                  {"absolute_gap", "1e-6"},
+                                  {"relative_gap", "1e-6"}});
+}
+
+// `enum` over every lane sequence: the reference optimum for H <= 12.
 inline solvers::Solution ReferenceSolve(const formulation::Instance& instance) {
-  auto reference = solvers::Create("enum", {{"max_switches", std::to_string(instance.horizon)},
-                                            {"time_limit_ms", "1e9"},
-                                            {"absolute_gap", "1e-6"},
-                                            {"relative_gap", "1e-6"}});
-  return reference->Solve(instance);
+  return ReferenceEnumeration(instance.horizon)->Solve(instance);
 }
 
 // Every .json instance of `dir`, in file-name order.

@@ -58,24 +58,21 @@ TEST(ExactSlice, BnbEqualsFullEnumerationOnHardShortHorizonDumps) {
 TEST(ExactSlice, BnbIsNeverWorseThanEnumerationOnHardScenes) {
   struct Scene {
     const char* file;
-    const char* max_switches;
+    int max_switches;
   };
   for (const Scene& scene : {
-           Scene{"data/dense/hard/global-14-t0000765_cav.ab.5_pass.json", "4"},
-           Scene{"data/dense/hard/random-inst-091.json", "2"},
-           Scene{"data/dense/hard/global-10-t0001115_cav.ba.3_pass.json", "2"},
-           Scene{"data/dense/hard/global-12-t0002390_cav.ab.14_pass.json", "2"},
-           Scene{"data/dense/hard/global-14-t0002145_cav.ba.11_pass.json", "2"},  // infeasible
+           Scene{"data/dense/hard/global-14-t0000765_cav.ab.5_pass.json", 4},
+           Scene{"data/dense/hard/random-inst-091.json", 2},
+           Scene{"data/dense/hard/global-10-t0001115_cav.ba.3_pass.json", 2},
+           Scene{"data/dense/hard/global-12-t0002390_cav.ab.14_pass.json", 2},
+           Scene{"data/dense/hard/global-14-t0002145_cav.ba.11_pass.json", 2},  // infeasible
        }) {
     const char* file = scene.file;
     SCOPED_TRACE(file);
     const formulation::Instance instance = formulation::ReadInstanceFile(file);
     const solvers::Solution got = SolveBnb(instance);
     ASSERT_TRUE(got.status == Status::kOptimal || got.status == Status::kInfeasible) << got.BriefReport();
-    const solvers::Solution heuristic =
-        solvers::Create("enum", {{"max_switches", scene.max_switches}, {"time_limit_ms", "1e9"}, {"absolute_gap", "1e-6"},
-                                 {"relative_gap", "1e-6"}})
-            ->Solve(instance);
+    const solvers::Solution heuristic = testing::ReferenceEnumeration(scene.max_switches)->Solve(instance);
     if (got.status == Status::kInfeasible) {
       EXPECT_FALSE(solvers::HasPlan(heuristic.status)) << heuristic.BriefReport();
       continue;

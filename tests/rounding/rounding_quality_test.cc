@@ -1,12 +1,13 @@
 // Heuristic quality of the rounding backends on a fixed instance set, against bnb's optimum.
 // The other rounding tests check honesty (feasible plans, valid bounds, statuses); a pipeline
 // that keeps the worse of two polished plans is just as honest, only worse. The limits below
-// were measured on this set (docs/decisions/rounding.md, "Quality test") and carry a margin;
+// were measured on this set (docs/decisions/rounding.md, "A quality test") and carry a margin;
 // gap = (objective - optimum) / max(1, |optimum|), the README's definition.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,8 @@ TEST_P(RoundingQuality, GapsToTheOptimumStayWithinTheMeasuredLimits) {
   EXPECT_LE(worst, limits.max_gap);
 }
 
+// Measured: both backends 15 plans on the 16 feasible instances, mean gap 0.0131, max 0.104
+// (keeping the worse polish: mean 0.063, max 0.457). Limits: one plan fewer, about twice the gaps.
 INSTANTIATE_TEST_SUITE_P(Backends, RoundingQuality,
                          ::testing::Values(Limits{"ipopt-round", 14, 0.025, 0.2}, Limits{"nlopt-round", 14, 0.025, 0.2}),
                          [](const auto& info) {
