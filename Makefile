@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 OVERTAKE := $(BUILD_DIR)/bin/overtake
 
-.PHONY: all deps configure build run test test-unit bench reproduce clean
+.PHONY: all deps configure build run test test-unit mutants bench reproduce clean
 
 all: build
 
@@ -28,6 +28,10 @@ test: build
 # The fast default suite only.
 test-unit: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -L unit -j $(JOBS)
+
+# Realistic one-line bugs, one at a time in a copy under build-mutants/: each must fail `ctest -L unit`.
+mutants: deps
+	@JOBS=$(JOBS) bash scripts/mutants.sh
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)

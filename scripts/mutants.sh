@@ -1,0 +1,153 @@
+#!/usr/bin/env bash
+# Mutation check of the unit suite: realistic one-line bugs, each applied alone to a scratch
+# copy of the tree, rebuilt (only what it touches), and run against `ctest -L unit`. A mutant
+# is killed when a unit test fails, survived when they all pass. Exit 1 if any survives (or
+# does not apply or build), 0 when every mutant is killed.
+#
+#   scripts/mutants.sh [WORK_DIR]        default build-mutants/ (a copy in src/, its build in src/build/)
+#   MUTANTS="abs-accel-margin keep-worse-polish" scripts/mutants.sh    only these
+#   JOBS=2 scripts/mutants.sh            build and test parallelism (default: nproc)
+#
+# The source tree is never written: the copy (tracked files of the working tree, mtimes kept)
+# is refreshed at the start of every run, and a mutated file is restored in the copy on any
+# exit (success, failure, Ctrl-C). Each mutant names its file, the exact text to replace
+# (which must occur exactly once: a mutant that does not apply is an error, never a kill),
+# and the replacement.
+set -euo pipefail
+
+ROOT=$(git -C "$(dirname "$0")/.." rev-parse --show-toplevel)
+WORK=$(realpath -m "${1:-$ROOT/build-mutants}")
+SRC="$WORK/src"
+BUILD="$SRC/build"  # the layout of a checkout's build/, so that ccache hits across worktrees
+JOBS=${JOBS:-$(nproc)}
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$ROOT")}
+
+# --- The mutants: name, file, exact text, replacement -------------------------------------
+NAMES=() FILES=() FROMS=() TOS=()
+mutant() { NAMES+=("$1") FILES+=("$2") FROMS+=("$3") TOS+=("$4"); }
+
+# (a) the acceleration margin Ma |Δv̂| / (A_max Ts) loses its absolute value
+mutant abs-accel-margin formulation/instance.cc \
+  'std::abs(v - veh.v[j - 1])' '(v - veh.v[j - 1])'
+# (b) vehicles behind the CAV when it leaves its lane count as ahead, so as passed
+mutant passed-from-behind sim/events.cc \
+  '!p.opposite && f.S(p.x) > f.S(v.x)) a.ahead_at_start' '!p.opposite) a.ahead_at_start'
+# (c) the rounding pipeline keeps the worse of two polished plans
+mutant keep-worse-polish solvers/rounding/polish.cc \
+  '!(polished.objective < objective_)' '!(polished.objective > objective_)'
+# (d) bnb: a 1000x looser pruning gap (the default relative gap, shared with enum)
+mutant loose-relative-gap solvers/search_limits.h \
+  'double relative_gap = 1e-6;' 'double relative_gap = 1e-3;'
+# (d) bnb: the Lagrangian lane bound with λ_i = 2 γ2 / (U_i - a_i), outside [0, γ2 / (U_i - a_i)]
+mutant invalid-lagrangian-bound solvers/bnb/disjunctive_search.cc \
+  'lane_weight_[i] = lane_cost / (top - a);' 'lane_weight_[i] = 2 * lane_cost / (top - a);'
+# (e) the QP's sibling-cache path keeps the previous solve's right-hand sides
+mutant stale-sibling-rhs solvers/qp/dual_active_set.cc \
+  'for (int k = 0; k < factorization_.size(); ++k) rhs_(k) = constraints.Rhs(active_[k].ref);' ''
+# The feasibility checker: (C4) without the ego-speed term (Ml/v̄) u(j)
+mutant checker-no-ego-speed-term formulation/feasibility.cc \
+  'if (veh.lane == kOncomingLane) required += instance.EgoSpeedFactor() * u;' ''
+# The feasibility checker: (C2) always against u(0) = v0
+mutant checker-rate-from-v0 formulation/feasibility.cc \
+  '    previous = u;' ''
+# The big-M encoding: the "behind" M from the slowest instead of the fastest profile (too small)
+mutant big-m-behind-too-small formulation/big_m.cc \
+  'veh.s[j] - reachable.s_max[j] - c0' 'veh.s[j] - reachable.s_min[j] - c0'
+# Safe distance: the leader's stopping distance v_l²/(2 b_max) doubled
+mutant leader-stop-doubled control/safe_distance.cc \
+  'v_leader * v_leader / (2 * m.leader_brake)' 'v_leader * v_leader / m.leader_brake'
+# Safe distance: the Krauss follower's gap without the (τ b_f)² term
+mutant follower-gap-no-tau-term control/safe_distance.cc \
+  '(reach * reach - tb * tb - v_leader' '(reach * reach - v_leader'
+
+# --- Machinery ----------------------------------------------------------------------------
+CURRENT=""  # the copy's file currently mutated (relative path), restored on any exit
+MARK="$WORK/mutated"  # names that file while it is mutated, in case this script is SIGKILLed
+restore() {
+  if [[ -n "$CURRENT" && -f "$SRC/$CURRENT.unmutated" ]]; then
+    mv -f "$SRC/$CURRENT.unmutated" "$SRC/$CURRENT"
+    # Newer than the objects the mutant built, so that the next build recompiles it (ccache hit).
+    touch "$SRC/$CURRENT"
+  fi
+  CURRENT=""
+  rm -f "$MARK"
+}
+trap restore EXIT
+trap 'restore; exit 130' INT TERM
+
+# Replaces the one occurrence of FROM in FILE by TO; fails unless FROM occurs exactly once.
+apply() {
+  python3 - "$1" "$2" "$3" <<'EOF'
+import sys
+path, old, new = sys.argv[1:]
+text = open(path, encoding="utf-8").read()
+count = text.count(old)
+if count != 1:
+    sys.exit(f"expected 1 match, found {count}")
+open(path, "w", encoding="utf-8").write(text.replace(old, new))
+EOF
+}
+
+build() { nice -n 5 cmake --build "$BUILD" -j "$JOBS" >"$WORK/build.log" 2>&1; }
+# Runs the unit suite; prints the failed tests' names (empty when all pass); status 1 on a failure.
+unit_tests() {
+  local out=$WORK/ctest.log
+  if (cd "$BUILD" && nice -n 5 ctest -L unit -j "$JOBS" --stop-on-failure >"$out" 2>&1); then return 0; fi
+  sed -n '/The following tests FAILED/,$p' "$out" | grep -oE '[0-9]+ - [A-Za-z0-9_]+' | sed 's/^[0-9]* - //' |
+    paste -sd' ' -
+  return 1
+}
+
+selected() { [[ -z "${MUTANTS:-}" ]] || [[ " $MUTANTS " == *" $1 "* ]]; }
+
+start=$(date +%s)
+mkdir -p "$SRC"
+# The copy: every tracked file of the working tree (uncommitted edits included), mtimes kept,
+# so that an unchanged file does not rebuild.
+(cd "$ROOT" && git ls-files -z --cached --others --exclude-standard | tar --null -T - -cf -) | tar -xf - -C "$SRC"
+# A run killed while a file was mutated: the copy now holds the original text with its old mtime,
+# older than the mutant's objects; touch it so that it rebuilds.
+if [[ -f "$MARK" ]]; then
+  left=$(cat "$MARK")
+  touch "$SRC/$left"
+  rm -f "$MARK" "$SRC/$left.unmutated"
+fi
+if [[ ! -f "$BUILD/CMakeCache.txt" ]]; then
+  cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=OFF \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >"$WORK/configure.log" 2>&1
+fi
+echo "mutants: baseline build and unit suite in $WORK"
+build || { echo "mutants: the unmutated tree does not build ($WORK/build.log)"; exit 2; }
+if ! failed=$(unit_tests); then
+  echo "mutants: the unmutated tree fails its unit tests: $failed"
+  exit 2
+fi
+
+rows=() bad=0
+for i in "${!NAMES[@]}"; do
+  name=${NAMES[$i]} file=${FILES[$i]}
+  selected "$name" || continue
+  t0=$(date +%s)
+  cp -p "$SRC/$file" "$SRC/$file.unmutated"
+  CURRENT=$file
+  echo "$file" >"$MARK"
+  if ! why=$(apply "$SRC/$file" "${FROMS[$i]}" "${TOS[$i]}" 2>&1); then
+    result="not applied ($why)" killers="" bad=1
+  elif ! build; then
+    result="does not build" killers="" bad=1
+  elif failed=$(unit_tests); then
+    result="SURVIVED" killers="" bad=1
+  else
+    result="killed" killers=$failed
+  fi
+  restore
+  rows+=("$(printf '%-28s %-36s %-10s %5ss  %s' "$name" "$file" "$result" $(($(date +%s) - t0)) "$killers")")
+  echo "${rows[-1]}"
+done
+build || true  # leave the copy's build unmutated
+
+echo
+printf '%-28s %-36s %-10s %6s  %s\n' mutant file result time "killed by"
+printf '%s\n' "${rows[@]}"
+echo "mutants: ${#rows[@]} run in $(($(date +%s) - start)) s"
+exit $bad
