@@ -93,7 +93,8 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
   double success_gain = 0, attempt_gain = 0;
   int gains = 0, points = 0;
   for (const auto& [x, modes] : grid.at) {
-    auto mode = [&](const char* m) { auto it = modes.find(m); return it == modes.end() ? nullptr : it->second; };
+    // An init-capture: clang before 16 cannot capture a structured binding (C++20 P1091).
+    auto mode = [&at = modes](const char* m) { auto it = at.find(m); return it == at.end() ? nullptr : it->second; };
     const SeedGroup *single = mode("single"), *coop = mode("cooperative"), *global = mode("global");
     if (!single || !coop || !global) continue;
     ++points;
