@@ -49,13 +49,13 @@ std::optional<toml::table> ParseValue(std::string_view text) {
   }
 }
 
-std::string Quote(const std::string& text) {
+}  // namespace
+
+std::string TomlString(const std::string& text) {
   std::ostringstream out;
   out << toml::toml_formatter(toml::value<std::string>(text));
   return out.str();
 }
-
-}  // namespace
 
 Config Config::FromString(std::string_view toml_text, const std::string& source) {
   toml::table table;
@@ -93,7 +93,7 @@ void Config::Set(std::string_view assignment) {
   const std::string_view text = assignment.substr(eq + 1);
   const auto parsed = ParseValue(text);
   if (parsed && !parsed->get("v")->is_table()) values_[key] = {NodeToToml(*parsed->get("v")), "--set"};
-  else values_[key] = {Quote(std::string(text)), "--set"};
+  else values_[key] = {TomlString(std::string(text)), "--set"};
 }
 
 const Config::Value* Config::Find(const std::string& key) {
@@ -151,7 +151,7 @@ std::string Config::String(const std::string& key, const std::string& fallback) 
     if (!node || !node->get("v")->is_string()) Fail(key, *v, "a string");
     result = *node->get("v")->value<std::string>();
   }
-  resolved_[key] = Quote(result);
+  resolved_[key] = TomlString(result);
   return result;
 }
 

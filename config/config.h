@@ -19,6 +19,9 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// `text` as a TOML string: "dense", with quotes, backslashes and control characters escaped.
+std::string TomlString(const std::string& text);
+
 class Config {
  public:
   Config() = default;

@@ -32,3 +32,9 @@ overtake_add_test(backend_oracles_test
   SOURCES exact_slice_test.cc margin_in_plans_test.cc
   LIBS overtake::solvers overtake::test_support
   LABELS unit TIMEOUT 120)
+
+# The resolved config of BackendFromConfig reads back, choice settings included.
+overtake_add_test(backend_from_config_test
+  SOURCES backend_from_config_test.cc
+  LIBS overtake::solver_config
+  LABELS unit)
