@@ -1,6 +1,7 @@
-# The experiments library (sweep, report) needs the simulation layer; added here unless the
-# top-level CMakeLists.txt already did.
-if(TARGET overtake_sim_core AND NOT TARGET overtake_experiments)
+# The experiments library (sweep, report) needs the simulation layer (a sweep runs
+# overtake-simulate); added here unless the top-level CMakeLists.txt already did. Without
+# SUMO, fuzz/ adds it for the sweep-file fuzzer only.
+if(TARGET overtake_sim AND NOT TARGET overtake_experiments)
   add_subdirectory(${PROJECT_SOURCE_DIR}/experiments ${PROJECT_BINARY_DIR}/experiments)
 endif()
 # `overtake` links no SUMO: `overtake simulate` forwards to `overtake-simulate`, the one

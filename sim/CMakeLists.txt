@@ -8,6 +8,11 @@ overtake_add_library(overtake_sim_core overtake::sim_core
           gui_settings.cc run_folder.cc fault_settings.cc fault_injection.cc faulty_backend.cc
   DEPS overtake::control overtake::config overtake::io nlohmann_json::nlohmann_json)
 
+# Without SUMO (OVERTAKE_WITH_SUMO=OFF, e.g. the fuzz build) only the SUMO-free part exists.
+if(NOT OVERTAKE_WITH_SUMO)
+  return()
+endif()
+
 find_library(SUMOCPP_LIBRARY NAMES sumocpp REQUIRED)
 find_library(TRACICPP_LIBRARY NAMES tracicpp REQUIRED)
 find_path(SUMO_INCLUDE_DIR NAMES libsumo/libsumo.h REQUIRED)  # libtraci.h beside it

@@ -30,12 +30,14 @@ def main():
         "control includes libsumo": {"control/a.cc": "#include <libsumo/libsumo.h>\n"},
         "formulation includes config (same floor)": {"formulation/a.cc": '#include "config/config.h"\n'},
         "io includes config": {"io/a.cc": '#include "config/config.h"\n'},
+        "fuzz includes libsumo": {"fuzz/a.cc": "#include <libsumo/libsumo.h>\n"},
     }
     for name, files in cases.items():
         result = planted(files)
         assert result.returncode == 1 and "violation" in result.stdout, f"{name}: {result.stdout}"
     allowed = planted({"sim/a.cc": '#include "control/scene.h"\n#include <libsumo/libsumo.h>\n',
-                       "cli/a.cc": '#include "experiments/x.h"\n'})
+                       "cli/a.cc": '#include "experiments/x.h"\n',
+                       "fuzz/a.cc": '#include "experiments/x.h"\n#include "sim/settings.h"\n'})
     assert allowed.returncode == 0, allowed.stdout
     print("floors_test: ok")
 
