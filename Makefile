@@ -3,8 +3,14 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 OVERTAKE := $(BUILD_DIR)/bin/overtake
+# Sanitizer and fuzz builds: clang, each in its own folder (README, "Fuzzing and sanitizers").
+ASAN_DIR ?= build-asan
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DOVERTAKE_SANITIZE=address,undefined \
+                  -DBUILD_BENCHMARKS=OFF
 
-.PHONY: all deps configure build run test test-unit mutants bench reproduce clean
+.PHONY: all deps configure build run test test-unit test-sanitize fuzz mutants bench reproduce clean
 
 all: build
 
@@ -33,6 +39,20 @@ test-unit: build
 mutants: deps
 	@JOBS=$(JOBS) bash scripts/mutants.sh
 
+# The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test).
+test-sanitize: deps
+	@cmake -S . -B $(ASAN_DIR) $(SANITIZE_FLAGS) $(CMAKE_FLAGS) >/dev/null
+	@cmake --build $(ASAN_DIR) -j $(JOBS) --target $$(bash scripts/unit-test-targets.sh $(ASAN_DIR))
+	@cd $(ASAN_DIR) && UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -L unit -j $(JOBS)
+
+# Every libFuzzer target of fuzz/ for FUZZ_SECONDS each (no SUMO needed).
+fuzz: deps
+	@cmake -S . -B $(FUZZ_DIR) $(SANITIZE_FLAGS) -DOVERTAKE_FUZZ=ON -DOVERTAKE_WITH_SUMO=OFF -DBUILD_TESTING=OFF \
+	  $(CMAKE_FLAGS) >/dev/null
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzzers
+	@bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
 
@@ -41,4 +61,4 @@ reproduce: build
 	@bash scripts/reproduce.sh $(BUILD_DIR)
 
 clean:
-	@rm -rf $(BUILD_DIR)
+	@rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)
