@@ -194,7 +194,11 @@ QpProblem Generate(Family family, std::uint64_t seed) {
     case Family::kMpc: {
       const int horizon = UniformInt(rng, 10, 40);
       const double smooth = Chance(rng, 0.5) ? 0.0 : Uniform(rng, 0.05, 1.0);
-      return MpcProblem(horizon, smooth, UniformInt(rng, 0, 6), rng());
+      // Drawn one by one: in an argument list the order of the draws is the compiler's (this is
+      // gcc's, right to left, which the tests' thresholds were set with).
+      const auto seed = rng();
+      const int vehicles = UniformInt(rng, 0, 6);
+      return MpcProblem(horizon, smooth, vehicles, seed);
     }
   }
   return {};

@@ -91,6 +91,9 @@ class SceneDrawer {
 
   double DrawLength() { return rng_.Chance(0.1) ? std::round(rng_.Uniform(7.0, 12.0) * 10.0) / 10.0 : 5.0; }
 
+  // A call Add(..., s0 with a draw, speed with a draw) leaves the order of the draws to the
+  // compiler (gcc: right to left; clang: left to right), so every caller draws the speed into
+  // a variable first, the order in which gcc drew the committed data sets.
   void Add(const std::string& id, int lane, double s0, const SpeedProfile& speed) {
     in_.vehicles.push_back(PredictedVehicle(id, lane, s0, speed, in_.horizon, in_.dt, DrawLength()));
   }
@@ -126,15 +129,18 @@ class SceneDrawer {
       }
     }
     if (left > 0 && rng_.Chance(0.35)) {
-      Add("own.follow", kOwnLane, in_.ego.s - Far(15.0, 60.0), DrawSpeed(5.0, 15.0));
+      const SpeedProfile speed = DrawSpeed(5.0, 15.0);
+      Add("own.follow", kOwnLane, in_.ego.s - Far(15.0, 60.0), speed);
       --left;
     }
     const int leaders = rng_.Int(0, std::min(3, left));
     const int oncoming = std::min(3, left - leaders);
     Leaders(leaders);
     Oncoming(oncoming);
-    if (left - leaders - oncoming > 0)
-      Add("onc.behind", kOncomingLane, in_.ego.s - Far(20.0, 100.0), DrawSpeed(8.0, 20.0));
+    if (left - leaders - oncoming > 0) {
+      const SpeedProfile speed = DrawSpeed(8.0, 20.0);
+      Add("onc.behind", kOncomingLane, in_.ego.s - Far(20.0, 100.0), speed);
+    }
   }
 
   // Exactly max_vehicles vehicles around the ego, each drawn in turn into one of four places
@@ -224,8 +230,14 @@ class SceneDrawer {
     // Oncoming at vq: clearance >= 15 + 0.75 vq >= 21 m, placed within ±5 m of mid at j*.
     const double vq = rng_.Uniform(8.0, 18.0);
     Add("onc.1", kOncomingLane, mid + rng_.Uniform(-5.0, 5.0) + vq * t, {.speed = vq});
-    if (Budget() > 0 && rng_.Chance(0.5)) Add("own.lead2", kOwnLane, follower + gap + Far(80.0, 150.0), DrawSpeed(5.0, 15.0));
-    if (Budget() > 0 && rng_.Chance(0.5)) Add("onc.2", kOncomingLane, in_.ego.s + Far(250.0, 600.0), DrawSpeed(8.0, 20.0));
+    if (Budget() > 0 && rng_.Chance(0.5)) {
+      const SpeedProfile speed = DrawSpeed(5.0, 15.0);
+      Add("own.lead2", kOwnLane, follower + gap + Far(80.0, 150.0), speed);
+    }
+    if (Budget() > 0 && rng_.Chance(0.5)) {
+      const SpeedProfile speed = DrawSpeed(8.0, 20.0);
+      Add("onc.2", kOncomingLane, in_.ego.s + Far(250.0, 600.0), speed);
+    }
   }
 
   // Two slow leaders with room for the ego between them, and an oncoming vehicle that meets
@@ -241,14 +253,18 @@ class SceneDrawer {
     const double t = (first - in_.ego.s + room / 2.0) / (19.0 - v_lead);
     const double vq = rng_.Uniform(10.0, 18.0);
     Add("onc.1", kOncomingLane, first + room / 2.0 + v_lead * t + vq * t, {.speed = vq});
-    if (Budget() > 0 && rng_.Chance(0.6)) Add("onc.2", kOncomingLane, in_.ego.s + Far(350.0, 700.0), DrawSpeed(8.0, 20.0));
+    if (Budget() > 0 && rng_.Chance(0.6)) {
+      const SpeedProfile speed = DrawSpeed(8.0, 20.0);
+      Add("onc.2", kOncomingLane, in_.ego.s + Far(350.0, 700.0), speed);
+    }
   }
 
   // A slow leader and a platoon of 4-5 oncoming vehicles, 55-75 m apart except one window of
   // 110-160 m: the only chance to pass is to time that window.
   void DenseOncoming() {
     in_.ego.v = Round3(rng_.Uniform(12.0, 18.0));
-    Add("own.lead1", kOwnLane, in_.ego.s + Far(20.0, 40.0), {.speed = rng_.Uniform(6.0, 9.0)});
+    const double v_lead = rng_.Uniform(6.0, 9.0);
+    Add("own.lead1", kOwnLane, in_.ego.s + Far(20.0, 40.0), {.speed = v_lead});
     const int count = std::min(Budget(), rng_.Int(4, 5));
     if (count <= 0) return;
     const int window = rng_.Int(0, count - 1);
@@ -279,12 +295,18 @@ class SceneDrawer {
       in_.ego.lane = kOncomingLane;
       s = in_.ego.s + rng_.Uniform(-6.0, 6.0);
     }
-    if (Budget() > 0) Add("own.follow", kOwnLane, in_.ego.s - rng_.Uniform(8.0, 25.0), queue_speed());
+    if (Budget() > 0) {
+      const SpeedProfile speed = queue_speed();
+      Add("own.follow", kOwnLane, in_.ego.s - rng_.Uniform(8.0, 25.0), speed);
+    }
     for (int k = 1; k <= 3 && Budget() > 0; ++k, s += rng_.Uniform(10.0, 30.0))
       Add("own.lead" + std::to_string(k), kOwnLane, s, queue_speed());
     const double v_platoon = rng_.Uniform(8.0, 16.0);
     auto platoon_speed = [&] { return SpeedProfile{.speed = v_platoon + rng_.Uniform(-1.5, 1.5)}; };
-    if (Budget() > 0) Add("onc.behind", kOncomingLane, in_.ego.s - rng_.Uniform(15.0, 80.0), platoon_speed());
+    if (Budget() > 0) {
+      const SpeedProfile speed = platoon_speed();
+      Add("onc.behind", kOncomingLane, in_.ego.s - rng_.Uniform(15.0, 80.0), speed);
+    }
     double q = in_.ego.s + rng_.Uniform(60.0, 300.0);
     for (int k = 1; Budget() > 0; ++k, q += rng_.Uniform(25.0, 70.0))
       Add("onc." + std::to_string(k), kOncomingLane, q, platoon_speed());
