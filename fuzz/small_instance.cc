@@ -10,7 +10,7 @@ namespace {
 
 double In(FuzzedDataProvider& bytes, double lo, double hi) { return bytes.ConsumeFloatingPointInRange(lo, hi); }
 
-// An objective weight: 0 or in [1e-3, 3]. Positive weights below about 1e-5 with γ3 = 0 make the
+// An objective weight: 0 or in [1e-3, 3]. A positive γ1 below about 1e-5 with γ3 = 0 makes the
 // node QP an almost flat LP on which the QP solver's proximal iterations (rho = 1e-4) stop at
 // their cap, and `enum` returns `error` (found by this fuzzer; README, "Fuzzing and sanitizers").
 double Weight(FuzzedDataProvider& bytes) { return bytes.ConsumeBool() ? 0.0 : In(bytes, 1e-3, 3.0); }

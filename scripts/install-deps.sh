@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang libclang-rt-14-dev  # clang 14 + its sanitizer and libFuzzer runtimes: make test-sanitize, make fuzz
+  llvm                   # llvm-symbolizer: file:line in sanitizer and fuzzer reports
   libeigen3-dev          # dense linear algebra: QP solver, problem data
   libboost-dev           # Boost.Math: exact Student-t quantiles for the report's intervals
   libsuitesparse-dev     # CHOLMOD: the sparse node-QP path (solver.<backend>.qp = "sparse")
