@@ -7,8 +7,9 @@ OVERTAKE := $(BUILD_DIR)/bin/overtake
 ASAN_DIR ?= build-asan
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DOVERTAKE_SANITIZE=address,undefined \
-                  -DBUILD_BENCHMARKS=OFF
+# -O1: ASan's recommended level, and a much faster build of the Eigen-heavy code than -O3.
+SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DCMAKE_CXX_COMPILER=clang++ \
+                  -DOVERTAKE_SANITIZE=address,undefined -DBUILD_BENCHMARKS=OFF
 
 .PHONY: all deps configure build run test test-unit test-sanitize fuzz mutants bench reproduce clean
 
