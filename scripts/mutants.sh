@@ -59,6 +59,8 @@ mutant leader-stop-doubled control/safe_distance.cc \
 # Safe distance: the Krauss follower's gap without the (τ b_f)² term
 mutant follower-gap-no-tau-term control/safe_distance.cc \
   '(reach * reach - tb * tb - v_leader' '(reach * reach - v_leader'
+mutant shield-one-lane-in-change control/safety_shield.cc \
+  'if (target_lane != lane) keep_stopping_distance(GapsIn(s, lane));' ''
 
 # --- Machinery ----------------------------------------------------------------------------
 CURRENT=""  # the copy's file currently mutated (relative path), restored on any exit

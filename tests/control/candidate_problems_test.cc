@@ -184,5 +184,28 @@ TEST(SafetyShield, VetoesACutInAndCapsSpeedBehindASlowLeader) {
   EXPECT_DOUBLE_EQ(speed, 15 + settings.limits.a_min * settings.period);
 }
 
+// A pull-out period: the change may never happen (SUMO refuses it), so u(1) keeps the stopping
+// distance behind the own-lane leader as well. Ego at 15 m/s, its front 10 m behind the rear of a
+// leader at 10 m/s (front at 115), the oncoming lane empty; commanded: 17 m/s into the oncoming lane.
+// By hand (safe_distance.h, Ts 0.5, b_e = b_max = 9, g_min 2.5):
+//   C = 10 + 10²/18 - 0.5·15/2 - 2.5 = 9.305556, u1 <= 9 (-0.25 + sqrt(0.0625 + 2 C / 9)) = 10.8863 (> 15 - 9·0.5).
+TEST(SafetyShield, PullOutKeepsTheStoppingDistanceInTheOwnLane) {
+  ControlSettings settings;
+  Situation s;
+  s.frame = Frame{kForward, 2000};
+  s.ego = testing::Veh("ego", kForward, 100, 15, false, true);
+  const VehicleState leader = testing::Veh("hdv", kForward, 115, 10);
+  s.selected = {Selected{testing::TrackOf(leader, 0), formulation::kOwnLane, 115, 15}};
+  double speed = 17;
+  int lane = formulation::kOncomingLane;
+  const ShieldOutcome out = ApplySafetyShield(s, settings, speed, lane);
+  EXPECT_FALSE(out.change_vetoed);
+  EXPECT_EQ(lane, formulation::kOncomingLane);
+  EXPECT_TRUE(out.speed_capped);
+  const double c = 10 + 100.0 / 18 - 0.5 * 15 / 2 - 2.5;
+  EXPECT_NEAR(speed, 9 * (-0.25 + std::sqrt(0.0625 + 2 * c / 9)), 1e-9);
+  EXPECT_NEAR(speed, 10.8863, 1e-4);
+}
+
 }  // namespace
 }  // namespace overtake::control
