@@ -28,6 +28,7 @@ COLUMNS = [  # (header, key in metrics.json or timing:..., format)
     ("fallbacks", "fallbacks", "{:.0f}"),
     ("teleports", "teleports", "{:.1f}"),
     ("solve p99 ms", "timing:p99", "{:.2f}"),
+    ("decision p99 CPU ms", "timing:period_cpu_p99", "{:.2f}"),
 ]
 
 
@@ -36,6 +37,9 @@ def value(run, key):
     if key == "timing:p99":
         per = timing.get("solve_ms") or {}
         return next(iter(per.values()))["p99"] if per else None
+    if key == "timing:period_cpu_p99":  # every solve of a decision, the solving thread's CPU time
+        cpu = timing.get("period_cpu_ms") or {}
+        return cpu.get("p99") if cpu.get("count") else None
     v = metrics.get(key)
     return v if isinstance(v, (int, float)) else None
 
