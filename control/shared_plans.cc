@@ -73,11 +73,7 @@ std::map<std::string, SharedPlan> PlanChannel::Deliver(const std::string& receiv
     inbox.tried[sender] = it->time;
     const double sender_x = it->Retracted() ? receiver_x : it->x.front();
     if (std::fabs(sender_x - receiver_x) > settings_.range) continue;
-    if (settings_.loss > 0 && lost(rng_)) {
-      ++counts_.lost;
-      continue;
-    }
-    ++counts_.delivered;
+    if (counts_.Count(settings_.loss > 0 && lost(rng_))) continue;
     inbox.plans[sender] = *it;
   }
   std::map<std::string, SharedPlan> out;

@@ -41,11 +41,7 @@ std::vector<Message> Channel::Deliver(const std::string& receiver, double receiv
   for (const Message& m : history_.front()) {
     if (m.sender == receiver) continue;
     if (std::fabs(m.sender_x - receiver_x) > settings_.range) continue;
-    if (settings_.loss > 0 && lost(rng_)) {
-      ++counts_.lost;
-      continue;
-    }
-    ++counts_.delivered;
+    if (counts_.Count(settings_.loss > 0 && lost(rng_))) continue;
     out.push_back(m);
   }
   return out;

@@ -45,6 +45,11 @@ struct ChannelSettings {
 struct LinkCounts {
   long delivered = 0;
   long lost = 0;
+  // Counts one message within range, lost or delivered; returns `was_lost`.
+  bool Count(bool was_lost) {
+    ++(was_lost ? lost : delivered);
+    return was_lost;
+  }
 };
 
 // The broadcast medium: every period each CAV sends one Message; a receiver gets the

@@ -15,7 +15,7 @@ namespace {
 // `faulty`) when [faults] injects solver faults.
 std::unique_ptr<solvers::Backend> WithSolverFaults(std::unique_ptr<solvers::Backend> backend,
                                                    const FaultSettings& faults, FaultyBackend** faulty) {
-  if (!(faults.solver_failure > 0 || faults.solver_timeout > 0)) return backend;
+  if (!faults.InjectsSolverFaults()) return backend;
   auto wrapped = std::make_unique<FaultyBackend>(std::move(backend));
   *faulty = wrapped.get();
   return wrapped;

@@ -15,7 +15,8 @@ struct FaultSettings {
   double removal_range = 100.0;   // the vanishing vehicle is within this distance of the CAV, m
   double lane_change_drop = 0.0;  // per commanded lane change: the command never reaches SUMO
 
-  bool Any() const { return solver_failure > 0 || solver_timeout > 0 || vehicle_removal > 0 || lane_change_drop > 0; }
+  // Whether solves are wrapped in the faulty backend (sim/faulty_backend.h).
+  bool InjectsSolverFaults() const { return solver_failure > 0 || solver_timeout > 0; }
   bool IsValid(std::string* why) const;
 };
 

@@ -157,12 +157,14 @@ nlohmann::json Metrics::TimingJson(double wall_s, double simulated_s) const {
     per[backend] = {{"count", s.count}, {"mean", s.mean}, {"std", s.std}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}};
   }
   j["solve_ms"] = per;
-  const SampleStats p = ComputeStats(period_ms_);
+  const auto period_stats = [](const std::vector<double>& ms) {
+    const SampleStats p = ComputeStats(ms);
+    return nlohmann::json{{"count", p.count}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"max", p.max}};
+  };
   // Every solve of one period together (the safe profile solves up to three problems).
-  j["period_solve_ms"] = {{"count", p.count}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"max", p.max}};
+  j["period_solve_ms"] = period_stats(period_ms_);
   // The same periods in the solving thread's CPU time: the solver's cost without the machine's load.
-  const SampleStats c = ComputeStats(period_cpu_ms_);
-  j["period_cpu_ms"] = {{"count", c.count}, {"mean", c.mean}, {"p50", c.p50}, {"p99", c.p99}, {"max", c.max}};
+  j["period_cpu_ms"] = period_stats(period_cpu_ms_);
   return j;
 }
 
