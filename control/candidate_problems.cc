@@ -4,17 +4,40 @@
 #include <cmath>
 
 #include "control/coverage.h"
+#include "control/safe_distance.h"
 #include "control/stay_plan.h"
 #include "control/virtual_obstacles.h"
 
 namespace overtake::control {
 
+const formulation::Vehicle* UnseenBound(const Situation& s, const formulation::Instance& instance) {
+  const formulation::Vehicle* bound = nullptr;
+  double farthest = 0.0;
+  const double known = std::min(s.oncoming_sight, s.fast_sight);  // nothing unknown of any kind before it
+  const int n = std::min(s.selected.size(), instance.vehicles.size());
+  for (int p = 0; p < n; ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
+    // z is the far end (Frame::Reference); the near end z - L must lie within the sight.
+    if (c.z >= farthest && c.z - c.track.state.length <= known + 1e-6)
+      bound = &instance.vehicles[p], farthest = c.z;
+  }
+  return bound;
+}
+
 void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::Instance& instance) {
   if (!(s.oncoming_sight < kUnlimitedSight)) return;
+  // Beyond the sight an unseen HDV; beyond the fast sight (CAVs known within V2V range), anything.
+  const double hdv_speed = std::min(cav.unseen_hdv_speed, cav.unseen_speed);
+  const UnseenReach reach{s.oncoming_sight, hdv_speed, s.fast_sight, cav.unseen_speed};
+  if (cav.unseen_behind_known) {
+    AddUnseenOncoming(instance, reach, kUnseenId, UnseenBound(s, instance));
+    return;
+  }
   for (const Selected& c : s.selected)
     if (c.lane == formulation::kOncomingLane && c.track.state.dir != s.ego.dir && std::abs(c.z - s.oncoming_sight) < 1.0)
       return;
-  AddUnseenOncoming(instance, s.oncoming_sight, cav.unseen_speed, kUnseenId);
+  AddUnseenOncoming(instance, reach, kUnseenId);
 }
 
 void InflateOncoming(const Situation& s, double accel, formulation::Instance& instance) {
@@ -65,13 +88,21 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
   out.shrunk_rows = ShrinkOwnLaneMargins(own, StayAndBrakePlan(own, settings.stay_decel));
   const int H = own.horizon;
   const Selected* leader = OwnLaneLeader(s);
-  if (leader && !OvertakerComing(s)) {
+  out.yielded = leader && OvertakerComing(s);
+  if (leader && !out.yielded) {
     const int index = static_cast<int>(leader - s.selected.data());
     formulation::Instance pass = own;
     CloseOncomingLane(pass, H, H, kReturnWallId);
     ForbidOwnLaneBehind(pass, H, own.vehicles[index].s[H], kPassWallId);
-    AddUnseenVehicle(s, cav, pass);
+    if (std::isfinite(s.own_lane_sight)) CloseOwnLaneBeyond(pass, own.ego.s + s.own_lane_sight, kUnknownOwnLaneId);
+    if (settings.pull_out_cap) {
+      const VehicleState& l = leader->track.state;
+      const double gap = leader->s0 - l.length - s.frame.S(s.ego.x);
+      CapFirstSpeed(pass, MaxSafeSpeed(gap, s.ego.speed, l.speed, settings.period, settings.safety), kPullOutCapId);
+    }
+    // Inflated first: an unseen vehicle held behind a known one follows its inflated prediction.
     InflateOncoming(s, settings.pass_oncoming_accel, pass);
+    AddUnseenVehicle(s, cav, pass);
     KeepHeadOnTime(settings.head_on_time, pass);
     out.pass = std::move(pass);
   }

@@ -8,6 +8,13 @@
 //           the own-lane leader there: the oncoming lane is entered only on a plan that
 //           completes the pass within the horizon (commitment);
 //     both with an unseen oncoming vehicle at the end of the sight distance (AddUnseenOncoming);
+//     the pass problem returns only into the known part of its own lane (cav.known_return_gap):
+//     a standing body where the own-lane sight ends (CloseOwnLaneBeyond), so that a pass does
+//     not aim at a gap a hidden vehicle fills (an abort once it is seen);
+//     the pass problem also with the shield's pull-out limit in the plan (control.pull_out_cap):
+//     u(1) <= MaxSafeSpeed behind the own-lane leader in either lane (CapFirstSpeed), since a
+//     pull-out period keeps that stopping distance too (safety_shield.h), so that the plan
+//     does not start a pass at a speed the shield then lowers (a doomed pass, an abort);
 //     both keep an extra head-on time to oncoming vehicles (KeepHeadOnTime);
 //     no pass problem while an opposite-direction vehicle is ahead in the own lane (one
 //     overtaking towards the ego): it yields, so that two CAVs never pass towards each other
@@ -36,11 +43,14 @@ inline constexpr const char* kStayWallId = "stay_in_lane";
 inline constexpr const char* kReturnWallId = "back_by_horizon";
 inline constexpr const char* kPassWallId = "ahead_of_leader";
 inline constexpr const char* kUnseenId = "unseen_oncoming";
+inline constexpr const char* kPullOutCapId = "pull_out_speed_cap";
+inline constexpr const char* kUnknownOwnLaneId = "own_lane_unknown";
 
 struct OwnLaneProblems {
   formulation::Instance stay;
   std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader, or
                                               // while an overtaker comes towards the ego
+  bool yielded = false;                        // no pass problem because an overtaker comes (OvertakerComing)
   int shrunk_rows = 0;                         // own-lane rows moved by ShrinkOwnLaneMargins
 };
 
@@ -73,8 +83,15 @@ void KeepHeadOnTime(double time, formulation::Instance& instance);
 // goes where the gaps allow).
 bool OvertakerComing(const Situation& situation);
 
-// Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is
-// unlimited or ends at a known oncoming vehicle (which then is the nearest threat).
+// The vehicle of `instance` that an unseen oncoming vehicle stays behind (cav.unseen_behind_known):
+// the farthest selected opposite-direction vehicle ahead in the oncoming lane whose near end lies
+// within the sight (nothing unknown is between it and the ego, and in a lane nobody overtakes
+// unseen, nothing behind it gets ahead of it); nullptr when there is none.
+const formulation::Vehicle* UnseenBound(const Situation& situation, const formulation::Instance& instance);
+
+// Adds the unseen oncoming vehicle of `situation` to `instance`, unless the sight is unlimited.
+// With cav.unseen_behind_known it is held behind UnseenBound; without, it is left out when the
+// sight ends at a known oncoming vehicle's far end (which then is the nearest threat).
 void AddUnseenVehicle(const Situation& situation, const CavSettings& cav, formulation::Instance& instance);
 
 }  // namespace overtake::control

@@ -193,6 +193,25 @@ Decision Controller::Decide(const std::string& cav, const Situation& situation) 
   return d;
 }
 
+bool BehindSlowerLeader(const Situation& s) {
+  const Selected* leader = OwnLaneLeader(s);
+  return leader && leader->track.state.speed < s.instance.limits.v_max - 1.0;
+}
+
+namespace {
+
+// The pass outcome of an own-lane decision (PassOutcome), from its problems and their solves.
+PassOutcome OwnLaneOutcome(const Situation& s, const OwnLaneProblems& own, const solvers::Solution* pass,
+                           PlanKind applied) {
+  if (!BehindSlowerLeader(s)) return PassOutcome::kNoSlowerLeader;
+  if (own.yielded || !pass) return PassOutcome::kYield;
+  if (applied == PlanKind::kPass) return PassOutcome::kApplied;
+  if (Planned(*pass)) return PassOutcome::kNotChosen;
+  return pass->status == solvers::Status::kInfeasible ? PassOutcome::kInfeasible : PassOutcome::kUnsolved;
+}
+
+}  // namespace
+
 Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   std::vector<double> times, cpu_times;
   auto solve = [&](std::string_view problem, const formulation::Instance& instance) {
@@ -206,6 +225,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   Problems problems;  // the period's problems, for fallback stage 0
   std::optional<OwnLaneProblems> own;
   std::optional<formulation::Instance> committed_problem;
+  std::optional<solvers::Solution> pass_solution;  // the pass problem's solve, kept for the outcome
   if (s.instance.ego.lane == formulation::kOwnLane) {
     own = OwnLaneProblemsOf(s, settings_, cav_);
     problems.emplace_back(PlanKind::kStay, &own->stay);
@@ -215,6 +235,8 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
       solvers::Solution pass = solve("pass", *own->pass);
       if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
         chosen = std::move(pass), kind = PlanKind::kPass;
+      else
+        pass_solution = std::move(pass);
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
@@ -232,6 +254,9 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, problems, s.instance, std::move(paper));
   d.candidate_solve_ms = std::move(times);
   d.candidate_cpu_ms = std::move(cpu_times);
+  if (!own) d.pass = PassOutcome::kInOncomingLane;
+  else if (kind == PlanKind::kPass) d.pass = OwnLaneOutcome(s, *own, &d.solution, kind);
+  else d.pass = OwnLaneOutcome(s, *own, pass_solution ? &*pass_solution : nullptr, kind);
   return d;
 }
 

@@ -27,6 +27,14 @@ enum class FallbackKind { kNone, kRelaxed, kBrake, kPrevious };
 // Which problem's optimum was applied (candidate_problems.h; kPaper: the paper's instance).
 enum class PlanKind { kNone, kPaper, kStay, kPass, kCommitted };
 
+// What happened to the pass at a decision of the safe profile (solves.csv `pass`; kNone for the
+// paper's profile, which has no pass problem): the CAV is
+// in the oncoming lane; it has no same-direction own-lane leader slower than v̄ - 1 m/s; it
+// yields to an overtaker coming towards it (no pass problem); the pass problem was proven
+// infeasible, or left without a plan by a limit; it had a plan that did not beat staying by
+// control.pass_gain; or its plan was applied.
+enum class PassOutcome { kNone, kInOncomingLane, kNoSlowerLeader, kYield, kInfeasible, kUnsolved, kNotChosen, kApplied };
+
 struct Decision {
   double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
   int target_lane = 0;        // lane for the period (D(1)), in the CAV's frame
@@ -39,7 +47,12 @@ struct Decision {
   std::vector<double> candidate_solve_ms;
   std::vector<double> candidate_cpu_ms;  // their CPU times (Solution::cpu_time_ms), same order
   ShieldOutcome shield;         // what the safety shield changed (safe profile)
+  PassOutcome pass = PassOutcome::kNone;  // safe profile: what happened to the pass
 };
+
+// Whether `situation` has a same-direction own-lane leader slower than v̄ - 1 m/s (one that holds
+// the ego below the limit: the decisions at which a pass is the question).
+bool BehindSlowerLeader(const Situation& situation);
 
 // When a solve returns no plan, the fallback runs in three stages:
 //  0. (control.fallback_previous_plan) the CAV's previous plan shifted by one period

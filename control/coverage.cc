@@ -1,31 +1,116 @@
 #include "control/coverage.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace overtake::control {
+namespace {
 
-std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene, const SensorSettings& sensor,
-                                     double road_length, double time) {
-  const Visibility vis = ComputeVisibility(cav, scene, sensor, road_length);
+// Distance |z_f| from the CAV's front back to its follower's front in its current lane
+// (front-to-front, as L_d is to the leader), or L_s when none is within range.
+double RearRange(const VehicleState& cav, const Scene& scene, double range, double road_length) {
+  const Frame frame{cav.dir, road_length};
   const int lane = PhysicalLane(cav);
-  auto stretch = [&](int l, double range) {
-    const double far = cav.x + DirSign(cav.dir) * range;
-    return Coverage{l, std::min(cav.x, far), std::max(cav.x, far), time};
-  };
-  return {stretch(lane, vis.leader_range), stretch(1 - lane, vis.adjacent_range)};
+  double r = range;
+  for (const VehicleState& p : scene) {
+    if (p.id == cav.id || PhysicalLane(p) != lane) continue;
+    const double z = frame.Reference(p) - frame.S(cav.x);
+    if (z < 0) r = std::min(r, -z);
+  }
+  return r;
 }
 
-double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& covers, double road_length, double now,
-                     double unseen_speed) {
+}  // namespace
+
+std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene, const SensorSettings& sensor,
+                                     double road_length, double time, bool rear) {
+  const Visibility vis = ComputeVisibility(cav, scene, sensor, road_length);
+  const int lane = PhysicalLane(cav);
+  // `range` metres from the front, forward (sign +1) or backward (sign -1) along the CAV's direction.
+  auto stretch = [&](int l, double range, double sign) {
+    const double far = cav.x + sign * DirSign(cav.dir) * range;
+    return Coverage{l, std::min(cav.x, far), std::max(cav.x, far), time};
+  };
+  std::vector<Coverage> out{stretch(lane, vis.leader_range, 1), stretch(1 - lane, vis.adjacent_range, 1)};
+  if (rear) {
+    const double behind = RearRange(cav, scene, sensor.range, road_length);
+    out.push_back(stretch(lane, behind, -1));
+    out.push_back(stretch(1 - lane, std::min(sensor.range, behind * sensor.lane_width / sensor.half_width), -1));
+  }
+  return out;
+}
+
+std::vector<Coverage> MergeCovers(const std::vector<Coverage>& covers, int lane) {
+  std::vector<Coverage> in;
+  for (const Coverage& c : covers)
+    if (c.lane == lane) in.push_back(c);
+  std::sort(in.begin(), in.end(), [](const Coverage& a, const Coverage& b) { return a.from_x < b.from_x; });
+  std::vector<Coverage> out;
+  for (const Coverage& c : in) {
+    if (!out.empty() && c.from_x <= out.back().to_x) {
+      out.back().to_x = std::max(out.back().to_x, c.to_x);
+      out.back().time = std::min(out.back().time, c.time);
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+std::vector<Coverage> WithoutBodies(const std::vector<Coverage>& covers, const std::vector<Track>& known) {
+  std::vector<Coverage> out = covers;
+  for (const Track& t : known) {
+    const double lo = std::min(t.state.x, RearX(t.state)), hi = std::max(t.state.x, RearX(t.state));
+    std::vector<Coverage> next;
+    for (const Coverage& c : out) {
+      if (c.lane != PhysicalLane(t.state) || hi <= c.from_x || lo >= c.to_x) {
+        next.push_back(c);
+        continue;
+      }
+      if (lo > c.from_x) next.push_back(Coverage{c.lane, c.from_x, lo, c.time, c.from_id, t.state.id});
+      if (hi < c.to_x) next.push_back(Coverage{c.lane, hi, c.to_x, c.time, t.state.id, c.to_id});
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& covers, const std::vector<Track>& known,
+                     double road_length, double now, double unseen_speed, bool lane_order) {
+  return LaneSight(ego, 1 - ego.dir, covers, known, road_length, now, unseen_speed, lane_order);
+}
+
+double LaneSight(const VehicleState& ego, int lane, const std::vector<Coverage>& covers, const std::vector<Track>& known,
+                 double road_length, double now, double unseen_speed, bool lane_order) {
   const Frame frame{ego.dir, road_length};
-  const int lane = 1 - ego.dir;  // the physical lane of the other direction
-  // Covers as [near, far] in the ego's frame, aged at the far end.
+  // Known stretches as [near, far] in the ego's frame: covers aged at the far end, and bodies.
   std::vector<std::pair<double, double>> spans;
+  // The body [near, far] in the ego's frame, now, of the vehicle `id` that bounded a remembered
+  // part, when it is known and travels towards the ego (the lane's own direction).
+  const int lane_dir = lane;  // physical lane l is the lane of direction l
+  auto bound_body = [&](const std::string& id) -> std::optional<std::pair<double, double>> {
+    if (id.empty() || lane_dir == ego.dir) return std::nullopt;
+    for (const Track& t : known)
+      if (t.state.id == id && t.state.dir == lane_dir && PhysicalLane(t.state) == lane) {
+        const double a = frame.S(t.state.x), b = frame.S(RearX(t.state));
+        return std::make_pair(std::min(a, b), std::max(a, b));
+      }
+    return std::nullopt;
+  };
   for (const Coverage& c : covers) {
     if (c.lane != lane) continue;
+    const bool from_is_near = frame.S(c.from_x) <= frame.S(c.to_x);
     double near = std::min(frame.S(c.from_x), frame.S(c.to_x));
     double far = std::max(frame.S(c.from_x), frame.S(c.to_x)) - unseen_speed * std::max(0.0, now - c.time);
+    if (auto body = bound_body(from_is_near ? c.from_id : c.to_id)) near = std::min(near, body->second);
+    if (auto body = bound_body(from_is_near ? c.to_id : c.from_id); body && lane_order) far = std::max(far, body->first);
     if (far > near) spans.emplace_back(near, far);
+  }
+  for (const Track& t : known) {
+    if (PhysicalLane(t.state) != lane || t.state.id == ego.id) continue;
+    const double a = frame.S(t.state.x), b = frame.S(RearX(t.state));
+    spans.emplace_back(std::min(a, b), std::max(a, b));
   }
   std::sort(spans.begin(), spans.end());
   const double start = frame.S(ego.x);

@@ -1,5 +1,7 @@
 #include "control/perception.h"
 
+#include "control/relay.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -40,6 +42,7 @@ Perception::Perception(const CavSettings& settings, double road_length, double l
                        std::uint64_t seed)
     : settings_(settings),
       road_length_(road_length),
+      period_(period),
       channel_(MakeChannel(settings, period), seed),
       plans_(MakeChannel(settings, period), period, seed ^ 0xA5A5A5A5A5A5A5A5ULL) {
   sensor_.range = settings.sensor_range;
@@ -62,7 +65,7 @@ void Perception::Sense(double time, const Scene& scene) {
     TrackStore& store = stores_[cav.id];
     for (int i : ObservedSet(cav, scene, sensor_, road_length_)) store.Observe(time, scene[i], memory);
     store.Expire(time, settings_.track_timeout);
-    coverage_[cav.id] = SensorCoverage(cav, scene, sensor_, road_length_, time);
+    coverage_[cav.id] = SensorCoverage(cav, scene, sensor_, road_length_, time, settings_.rear_covers);
     if (settings_.mode == Mode::kCooperative) {
       Message m;
       m.sender = cav.id;
@@ -73,6 +76,12 @@ void Perception::Sense(double time, const Scene& scene) {
       self_.Observe(time, cav, memory);
       m.tracks.push_back(self_.tracks().at(cav.id));
       m.coverage = coverage_[cav.id];
+      // Relaying: what it received in the previous period (relay.h).
+      auto at = last_received_at_.find(cav.id);
+      if (settings_.relay_hops > 0 && at != last_received_at_.end()) {
+        m.relays_last_period = std::abs(at->second - (time - period_)) < 1e-6;
+        m.relayed = ToRelay(last_received_[cav.id], settings_.relay_hops);
+      }
       messages.push_back(std::move(m));
     }
   }
@@ -92,19 +101,60 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
     for (const auto& [id, t] : global_.tracks())
       if (id != cav.id) k.tracks.push_back(t);
     // Everything on the road is known; what enters at the road end is not, yet.
-    k.oncoming_sight = road_length_ - Frame{cav.dir, road_length_}.S(cav.x);
-    return k;
+    k.oncoming_sight = k.fast_sight = road_length_ - Frame{cav.dir, road_length_}.S(cav.x);
+    return k;  // (own_lane_sight stays unlimited: every vehicle is known)
   }
   // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.
   std::vector<Track> own;
   for (const auto& [id, t] : stores_[cav.id].tracks()) own.push_back(t);
   std::vector<Coverage> covers = coverage_[cav.id];
-  std::vector<Message> received;
-  if (settings_.mode == Mode::kCooperative) received = channel_.Deliver(cav.id, cav.x);
+  std::vector<Message> delivered, received;
+  if (settings_.mode == Mode::kCooperative) {
+    delivered = channel_.Deliver(cav.id, cav.x);
+    received = Flatten(delivered, cav.id);
+    last_received_[cav.id] = received;
+    last_received_at_[cav.id] = time;
+  }
   for (const Message& m : received) covers.insert(covers.end(), m.coverage.begin(), m.coverage.end());
   k.tracks = MergeKnown(cav.id, own, received, time);
-  k.oncoming_sight = OncomingSight(cav, covers, road_length_, time, settings_.unseen_speed);
+  if (settings_.known_return_gap)
+    k.own_lane_sight = LaneSight(cav, cav.dir, covers, k.tracks, road_length_, time, settings_.unseen_speed);
+  const std::vector<Coverage>& memory = Remember(cav, covers, k.tracks, time);
+  const double hdv_speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
+  const bool order = settings_.unseen_behind_known;
+  k.oncoming_sight = OncomingSight(cav, memory, k.tracks, road_length_, time, hdv_speed, order);
+  k.fast_sight = OncomingSight(cav, memory, k.tracks, road_length_, time, settings_.unseen_speed, order);
+  // Every CAV within range broadcasts itself each period: on links that neither lose nor delay,
+  // an unknown vehicle nearer than comm_range is an HDV (up to the road end, where CAVs enter).
+  const bool perfect_links = settings_.mode == Mode::kCooperative && settings_.v2v_loss == 0 && settings_.v2v_delay == 0;
+  if (perfect_links && hdv_speed < settings_.unseen_speed) {
+    const double known = settings_.relay_hops > 0 ? CavKnownReach(cav, delivered, settings_.comm_range,
+                                                                  settings_.unseen_speed, period_, road_length_)
+                                                  : std::min(settings_.comm_range, road_length_ - Frame{cav.dir, road_length_}.S(cav.x));
+    k.fast_sight = std::max(k.fast_sight, known);
+  }
   return k;
+}
+
+const std::vector<Coverage>& Perception::Remember(const VehicleState& cav, const std::vector<Coverage>& covers,
+                                                  const std::vector<Track>& known, double time) {
+  std::vector<Coverage>& memory = remembered_[cav.id];
+  const int lane = 1 - cav.dir;  // the physical lane of its oncoming traffic
+  auto at = remembered_at_.find(cav.id);
+  if (at == remembered_at_.end() || at->second < time) {
+    for (const Coverage& c : WithoutBodies(MergeCovers(covers, lane), known)) memory.push_back(c);
+    remembered_at_[cav.id] = time;
+  }
+  // Forget what is older than the memory, or aged away at the unseen HDVs' speed.
+  const double speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
+  const double memory_s = settings_.cover_memory;
+  memory.erase(std::remove_if(memory.begin(), memory.end(),
+                              [&](const Coverage& c) {
+                                return time - c.time > memory_s + 1e-9 ||
+                                       c.to_x - c.from_x <= speed * std::max(0.0, time - c.time);
+                              }),
+               memory.end());
+  return memory;
 }
 
 }  // namespace overtake::control

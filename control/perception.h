@@ -45,7 +45,15 @@ class Perception {
   // shifted to `time`, and the right-of-way claim of the CAV's own last plan.
   struct Knowledge {
     std::vector<Track> tracks;
+    // The stretch ahead in the oncoming lane free of unknown HDVs (covers aged at
+    // cav.unseen_hdv_speed), and the one free of unknown vehicles faster than that, CAVs (covers
+    // aged at cav.unseen_speed; in cooperative mode on perfect links at least cav.comm_range,
+    // within which every CAV is known by its own broadcast), m; coverage.h.
     double oncoming_sight = kUnlimitedSight;
+    double fast_sight = kUnlimitedSight;
+    // cav.known_return_gap: how far ahead its own lane is known (this period's covers and the
+    // known vehicles), m: a pass returns only into a known gap.
+    double own_lane_sight = kUnlimitedSight;
     std::map<std::string, SharedPlan> plans;
     double own_claim = kNoClaim;
   };
@@ -58,6 +66,10 @@ class Perception {
   void Forget(const std::string& cav) {
     stores_.erase(cav);
     coverage_.erase(cav);
+    remembered_.erase(cav);
+    remembered_at_.erase(cav);
+    last_received_.erase(cav);
+    last_received_at_.erase(cav);
     plans_.Forget(cav);
   }
   // What the V2V links delivered and lost so far: track messages, plan messages.
@@ -71,11 +83,24 @@ class Perception {
  private:
   CavSettings settings_;
   double road_length_;
+  double period_;
   SensorSettings sensor_;
   Channel channel_;
   PlanChannel plans_;  // its own random stream: sharing plans leaves the track losses as they were
   std::map<std::string, TrackStore> stores_;
   std::map<std::string, std::vector<Coverage>> coverage_;  // each CAV's own covers at the last Sense
+  // Each CAV's remembered covers of its oncoming lane (own and received, merged per period,
+  // cav.cover_memory), and the time they were last added.
+  std::map<std::string, std::vector<Coverage>> remembered_;
+  std::map<std::string, double> remembered_at_;
+  // Cooperative mode: each CAV's messages of its last Know (flattened; relay.h), and when that was.
+  std::map<std::string, std::vector<Message>> last_received_;
+  std::map<std::string, double> last_received_at_;
+  // Adds this period's `covers` of `cav`'s oncoming lane to its memory, drops what aged away; returns the memory.
+  // A cover is remembered without the bodies of the vehicles known in it (`known`): what stood
+  // there is no longer known once its track is gone, so only the empty parts are kept.
+  const std::vector<Coverage>& Remember(const VehicleState& cav, const std::vector<Coverage>& covers,
+                                        const std::vector<Track>& known, double time);
   TrackStore global_;  // global mode: every vehicle
   TrackStore self_;    // cooperative mode: each CAV's own state and speed memory, sent with its tracks
 };

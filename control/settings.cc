@@ -21,6 +21,9 @@ bool CavSettings::IsValid(std::string* why) const {
   if (accel_horizon < 0) return Fail(why, "cav.accel_horizon: must be >= 0");
   if (!(length > 0)) return Fail(why, "cav.length: must be > 0");
   if (!(unseen_speed >= 0)) return Fail(why, "cav.unseen_speed: must be >= 0");
+  if (!(unseen_hdv_speed >= 0)) return Fail(why, "cav.unseen_hdv_speed: must be >= 0");
+  if (relay_hops < 0) return Fail(why, "cav.relay_hops: must be >= 0");
+  if (!(cover_memory >= 0)) return Fail(why, "cav.cover_memory: must be >= 0 (s)");
   if (!(plan_max_age >= 0)) return Fail(why, "v2v.plan_max_age: must be >= 0 (s)");
   return true;
 }

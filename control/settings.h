@@ -34,6 +34,18 @@ struct CavSettings {
   double length = 5.0;               // CAV length, m
   double track_timeout = 2.0;        // an occluded track is kept (dead reckoning) this long, s
   double unseen_speed = 20.0;        // speed assumed for a vehicle nobody sees (safe profile: sight distance), m/s
+  // Cooperative perception (beyond the paper; coverage.h, candidate_problems.h):
+  bool rear_covers = true;           // a CAV's cover also runs back to its sensed follower (and the other lane behind)
+  bool known_return_gap = false;     // a pass returns into its own lane only within the stretch known ahead (off: measured)
+  int relay_hops = 1;                // a CAV forwards the messages it received last period, up to this many hops (0: none)
+  double cover_memory = 20.0;        // covers (own and received) are remembered this long, aged at their far end, s
+  // Top speed of an unseen HDV, m/s: an unseen vehicle within the stretch that V2V keeps free of
+  // unknown CAVs is an HDV (sim/settings.cc defaults it to the HDVs' top desired speed; >= unseen_speed: off).
+  double unseen_hdv_speed = 20.0;
+  // The unseen oncoming vehicle stays behind the farthest known oncoming vehicle before the end of
+  // the sight: in a lane no vehicle gets ahead of the one in front of it while HDVs do not overtake
+  // (sim/settings.cc turns it off under traffic.hdv_opposite_overtaking = true).
+  bool unseen_behind_known = true;
   // Plan sharing (v2v.*, beyond the paper; shared_plans.h): in cooperative and global mode
   // each CAV also broadcasts its plan, over the same links as its tracks (comm_range,
   // v2v_delay, v2v_loss); a received plan replaces the regression prediction of its sender
@@ -75,6 +87,7 @@ struct ControlSettings {
   double pass_gain = 1.0;            // a pass is started only when its optimum beats staying by this much
   double head_on_time = 1.0;         // extra time-to-collision kept to oncoming vehicles in the oncoming lane, s
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
+  bool pull_out_cap = true;          // the pass plan keeps the shield's pull-out stopping distance at u(1)
   double emergency_head_on_s = 2.0;  // shield: head-on time below which a return takes any free gap, s
   SafetyModel safety;                // shield: braking of the CAV and of others, human followers
   // Vehicles handed to the MI-MPC per lane (paper: 3 + 1 own lane, 2 + 1 oncoming). The safe

@@ -19,6 +19,10 @@ struct Situation {
   formulation::Instance instance;
   // How far ahead the oncoming lane is known to be free of unseen vehicles (coverage.h), m.
   double oncoming_sight = std::numeric_limits<double>::infinity();
+  // How far ahead it is known to be free of unseen vehicles faster than cav.unseen_hdv_speed (CAVs), m.
+  double fast_sight = std::numeric_limits<double>::infinity();
+  // How far ahead its own lane is known (cav.known_return_gap), m.
+  double own_lane_sight = std::numeric_limits<double>::infinity();
   // v2v.share_plans: the plans received (shifted to now) and the right-of-way claim of the
   // ego's own last plan (plan_prediction.h, HasRightOfWay).
   PlanMap plans;

@@ -19,7 +19,13 @@ struct Message {
   double time = 0.0;      // when it was sent (its tracks' observation time), s
   double sender_x = 0.0;  // sender's front bumper on the global axis, m
   std::vector<Track> tracks;
-  std::vector<Coverage> coverage;  // what its sensors covered (beyond the paper: for sight distances)
+  std::vector<Coverage> coverage{};  // what its sensors covered (beyond the paper: for sight distances)
+  // Relaying (beyond the paper; cav.relay_hops, relay.h): how many hops this message has
+  // travelled, whether its sender received every message within range in the previous period
+  // (it sensed and decided then), and the messages of that period it forwards.
+  int hops = 0;
+  bool relays_last_period = false;
+  std::vector<Message> relayed{};
 };
 
 // A track as seen at `now`: a track observed at t < now is moved along its direction

@@ -1,5 +1,7 @@
 #include "control/virtual_obstacles.h"
 
+#include <algorithm>
+
 namespace overtake::control {
 namespace {
 
@@ -41,14 +43,34 @@ void ForbidOwnLaneBehind(formulation::Instance& in, int step, double front, cons
   in.vehicles.push_back(std::move(w));
 }
 
-void AddUnseenOncoming(formulation::Instance& in, double sight, double speed, const std::string& id) {
+void CloseOwnLaneBeyond(formulation::Instance& in, double limit, const std::string& id) {
+  formulation::Vehicle w = InertWall(in, formulation::kOwnLane, id);
+  for (int j = 1; j <= in.horizon; ++j) w.s[j] = limit + kWallLength;
+  in.vehicles.push_back(std::move(w));
+}
+
+void CapFirstSpeed(formulation::Instance& in, double u_max, const std::string& id) {
+  if (in.horizon < 1) return;
+  const double half = in.dt / 2, lane_term = in.margins.lane / in.limits.v_max;
+  formulation::Vehicle own = InertWall(in, formulation::kOwnLane, id);
+  own.s[1] = in.ego.s + half * (in.ego.v + u_max) + kWallLength + in.margins.nominal;
+  formulation::Vehicle other = InertWall(in, formulation::kOncomingLane, id);
+  other.s[1] = in.ego.s + half * in.ego.v + u_max * (half + lane_term) + kWallLength + in.margins.nominal;
+  in.vehicles.push_back(std::move(own));
+  in.vehicles.push_back(std::move(other));
+}
+
+void AddUnseenOncoming(formulation::Instance& in, const UnseenReach& reach, const std::string& id,
+                       const formulation::Vehicle* behind) {
   formulation::Vehicle v;
   v.id = id;
   v.lane = formulation::kOncomingLane;
   v.length = kWallLength;
   for (int j = 0; j <= in.horizon; ++j) {
-    v.s.push_back(in.ego.s + sight + kWallLength - speed * in.dt * j);
-    v.v.push_back(speed);
+    double near = in.ego.s + reach.Near(in.dt * j);
+    if (behind) near = std::max(near, behind->s[j]);
+    v.s.push_back(near + kWallLength);
+    v.v.push_back(std::max(reach.speed, reach.fast_speed));
   }
   in.vehicles.push_back(std::move(v));
 }

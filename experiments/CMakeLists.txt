@@ -8,7 +8,7 @@ overtake_add_library(overtake_experiments overtake::experiments
           sweep/parallel_executor.cc sweep/slurm_script.cc sweep/executor_options.cc sweep/progress.cc
           sweep/sweep_manifest.cc sweep/sweep_plan.cc
           report/run_metrics.cc report/seed_statistics.cc report/sweep_table.cc
-          report/seed_aggregation.cc report/gnuplot.cc report/sweep_figures.cc report/report_markdown.cc
+          report/seed_aggregation.cc report/gnuplot.cc report/sweep_figures.cc report/report_markdown.cc report/why_no_pass.cc
           report/sweep_report.cc report/run_report.cc report/report_claims.cc report/solve_distribution.cc
   DEPS overtake::config overtake::io overtake::sim_core overtake::solver_config nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::TOMLPP)

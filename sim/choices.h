@@ -43,6 +43,20 @@ struct ChoiceNames<control::PlanKind> {
 };
 
 template <>
+struct ChoiceNames<control::PassOutcome> {
+  static constexpr std::array<ChoiceOption<control::PassOutcome>, 8> options{{
+      {control::PassOutcome::kNone, "", "the paper's profile: no pass problem"},
+      {control::PassOutcome::kInOncomingLane, "in_oncoming_lane", "in the oncoming lane (passing or returning)"},
+      {control::PassOutcome::kNoSlowerLeader, "no_slower_leader", "no same-direction own-lane leader slower than v_max - 1 m/s"},
+      {control::PassOutcome::kYield, "yield", "no pass problem: an overtaker comes towards the CAV"},
+      {control::PassOutcome::kInfeasible, "infeasible", "the pass problem was proven infeasible"},
+      {control::PassOutcome::kUnsolved, "unsolved", "the pass problem was left without a plan by a limit"},
+      {control::PassOutcome::kNotChosen, "not_chosen", "the pass plan did not beat staying by control.pass_gain"},
+      {control::PassOutcome::kApplied, "applied", "the pass plan was applied"},
+  }};
+};
+
+template <>
 struct ChoiceNames<control::Profile> {
   static constexpr std::array<ChoiceOption<control::Profile>, 2> options{{
       {control::Profile::kSafe, "safe", "stay and pass problems with commitment, and the safety shield"},

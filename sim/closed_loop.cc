@@ -80,7 +80,8 @@ void ClosedLoop::ControlPeriod(double time) {
     const control::Decision decision = controller_.Decide(cav.id, situation);
     perception_.SharePlan(control::PlanToShare(cav, decision, settings_.control.period, time));
     metrics_.OnDecision(backend_name_, decision, metrics_.Measuring(time));
-    outputs_.Solve(time, cav, backend_name_, situation.instance, decision);
+    metrics_.OnPass(decision.pass, situation.oncoming_sight, metrics_.Measuring(time));
+    outputs_.Solve(time, cav, backend_name_, situation, decision);
     Actuate(cav, decision);
   }
   RemoveVehicle();
@@ -110,6 +111,8 @@ control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double 
   control::Perception::Knowledge known = perception_.Know(cav, time);
   control::ApplyIntents(known.tracks, intents_);
   s.oncoming_sight = known.oncoming_sight;
+  s.fast_sight = known.fast_sight;
+  s.own_lane_sight = known.own_lane_sight;
   s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks, settings_.control.selection);
   control::MarkPlanned(s.selected, known.plans, s.frame, settings_.control.horizon, settings_.control.period);
   s.plans = std::move(known.plans);

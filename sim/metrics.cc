@@ -19,7 +19,9 @@ SampleStats ComputeStats(std::vector<double> x) {
   for (double v : x) var += (v - s.mean) * (v - s.mean);
   s.std = std::sqrt(var / x.size());
   auto rank = [&](double q) { return x[std::max<size_t>(1, static_cast<size_t>(std::ceil(q * x.size()))) - 1]; };
+  s.p10 = rank(0.10);
   s.p50 = rank(0.50);
+  s.p90 = rank(0.90);
   s.p99 = rank(0.99);
   s.max = x.back();
   return s;
@@ -60,6 +62,14 @@ void Metrics::OnDecision(const std::string& backend, const control::Decision& d,
     ++fallbacks_;
     if (measured) ++fallbacks_measured_;
   }
+}
+
+void Metrics::OnPass(control::PassOutcome outcome, double sight, bool measured) {
+  if (!measured || outcome == control::PassOutcome::kNone) return;
+  ++pass_outcomes_[outcome];
+  if (outcome != control::PassOutcome::kInOncomingLane && outcome != control::PassOutcome::kNoSlowerLeader &&
+      std::isfinite(sight))
+    sight_behind_leader_.push_back(sight);
 }
 
 void Metrics::OnPrediction(const std::vector<control::Selected>& selected, bool measured) {
@@ -138,6 +148,22 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
     nlohmann::json plans = nlohmann::json::object();
     for (const auto& [kind, count] : plan_kinds_) plans[std::string(config::ToString(kind))] = count;
     j["decisions_by_plan"] = plans;
+    // Why no pass: the pass outcome of every measured decision, and the sight at those behind a slower leader.
+    nlohmann::json pass = nlohmann::json::object();
+    for (const auto& option : config::ChoiceNames<control::PassOutcome>::options) {
+      if (option.value == control::PassOutcome::kNone) continue;
+      auto it = pass_outcomes_.find(option.value);
+      pass[std::string(option.name)] = it == pass_outcomes_.end() ? 0 : it->second;
+    }
+    j["pass_outcomes"] = pass;
+    long behind = 0;  // decisions behind a slower leader in the own lane
+    for (const auto& [outcome, count] : pass_outcomes_)
+      if (outcome != control::PassOutcome::kInOncomingLane && outcome != control::PassOutcome::kNoSlowerLeader)
+        behind += count;
+    j["pass_decisions_behind_leader"] = behind;
+    const SampleStats sight = ComputeStats(sight_behind_leader_);
+    j["sight_behind_leader_m"] = {{"count", sight.count}, {"mean", sight.mean}, {"p10", sight.p10},
+                                  {"p50", sight.p50}, {"p90", sight.p90}};
     j["shield_speed_caps"] = speed_caps_;
     j["shield_changes_vetoed"] = changes_vetoed_;
   }

@@ -20,9 +20,10 @@ inline constexpr const char* kMetricsFormat = "overtake-metrics/1";
 
 struct SampleStats {
   int count = 0;
-  double mean = 0, std = 0, p50 = 0, p99 = 0, max = 0;
+  double mean = 0, std = 0, p10 = 0, p50 = 0, p90 = 0, p99 = 0, max = 0;
 };
-// mean, population std, nearest-rank percentiles p50 / p99 (value at rank ceil(q n)), max.
+// mean, population std, nearest-rank percentiles p10 / p50 / p90 / p99 (value at rank
+// ceil(q n)), max.
 SampleStats ComputeStats(std::vector<double> samples);
 
 class Metrics {
@@ -37,6 +38,10 @@ class Metrics {
   // One controller decision: its solve times (the applied solve, the further candidate
   // solves and the fallback's re-solve), who decided, which problem, what the shield changed.
   void OnDecision(const std::string& backend, const control::Decision& decision, bool measured);
+  // Why no pass (safe profile): the pass outcome of one decision and the sight distance it had
+  // (m; infinite: unlimited), counted in the measured window; the sight is sampled at the
+  // decisions behind a slower leader in the own lane.
+  void OnPass(control::PassOutcome outcome, double sight, bool measured);
   // The vehicles selected for one decision: how its CAVs were predicted (shared plan or regression).
   void OnPrediction(const std::vector<control::Selected>& selected, bool measured);
 
@@ -57,6 +62,8 @@ class Metrics {
   std::map<control::PlanKind, long> plan_kinds_;
   long speed_caps_ = 0, changes_vetoed_ = 0;
   long cav_predictions_by_plan_ = 0, cav_predictions_by_regression_ = 0;  // measured window
+  std::map<control::PassOutcome, long> pass_outcomes_;  // measured window
+  std::vector<double> sight_behind_leader_;          // m, decisions behind a slower leader, measured window
   std::vector<double> period_ms_;  // every solve of a period together
   std::vector<double> period_cpu_ms_;  // the same, CPU time of the solving thread
   std::map<std::string, std::vector<double>> solve_ms_;

@@ -22,9 +22,10 @@ class RunOutputs {
   RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every, double road_length);
 
   void Attempt(const sim::Attempt& attempt, bool measured, const AttemptSafety& safety);
-  // One controller decision of `cav` at `time` on `instance` (its paper instance), with the backend's name.
+  // One controller decision of `cav` at `time` in `situation` (its paper instance and sight
+  // distance), with the backend's name.
   void Solve(double time, const control::VehicleState& cav, const std::string& backend,
-             const formulation::Instance& instance, const control::Decision& decision);
+             const control::Situation& situation, const control::Decision& decision);
   // Writes `instance`, problem `problem` of `cav` at `time`, every `dump_every`-th call, as
   // <dump_dir>/t<time in 0.1 s>_<cav>_<problem>.json; nothing without a dump folder.
   void DumpInstance(double time, const std::string& cav, std::string_view problem, const formulation::Instance& instance);

@@ -5,6 +5,7 @@
 
 #include "config/choice.h"
 #include "sim/choices.h"
+#include "sim/vehicle_types.h"
 
 namespace overtake::sim {
 
@@ -81,6 +82,14 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
   v.unseen_speed = c.Number("cav.unseen_speed", v.unseen_speed);
+  v.rear_covers = c.Boolean("cav.rear_covers", v.rear_covers);
+  v.cover_memory = c.Number("cav.cover_memory", v.cover_memory);
+  v.relay_hops = c.Integer("cav.relay_hops", v.relay_hops);
+  v.known_return_gap = c.Boolean("cav.known_return_gap", v.known_return_gap);
+  // The HDVs' top desired speed (Krauss never exceeds it): the fastest an unseen HDV can come.
+  v.unseen_hdv_speed = c.Number("cav.unseen_hdv_speed", std::min(v.unseen_speed, HdvDesiredSpeed(t, 2.0)));
+  // The rule's assumption (no vehicle overtakes its oncoming leader unseen) fails when HDVs overtake.
+  v.unseen_behind_known = c.Boolean("cav.unseen_behind_known", v.unseen_behind_known) && !t.hdv_opposite_overtaking;
   v.share_plans = c.Boolean("v2v.share_plans", v.share_plans);
   v.plan_max_age = c.Number("v2v.plan_max_age", v.plan_max_age);
 
@@ -112,6 +121,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.head_on_time = c.Number("control.head_on_time", k.head_on_time);
   k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
+  k.pull_out_cap = c.Boolean("control.pull_out_cap", k.pull_out_cap);
   control::SelectionLimits& sel = k.selection;
   const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;
   sel.own_leaders = c.Integer("control.selection.own_leaders", sel.own_leaders);

@@ -6,6 +6,7 @@
 
 #include "experiments/report/report_claims.h"
 #include "experiments/report/run_metrics.h"
+#include "experiments/report/why_no_pass.h"
 #include "experiments/sweep/toml_text.h"
 
 namespace overtake::experiments {
@@ -91,6 +92,7 @@ std::string SweepReportMarkdown(const SweepManifest& manifest, const SeedAggrega
     for (const TableColumn& c : kTable) md << " " << Cell(g.metrics[MetricIndex(c.metric)], c.format) << " |";
     md << "\n";
   }
+  md << "\n" << WhyNoPassMarkdown(aggregate);
   md << "\n" << ClaimsMarkdown(aggregate, control_period_ms) << "\n" << solve_time_section;
   md << "\n## Figures\n\nEach figure is a PNG with an SVG beside it, and its gnuplot script and data (NAME.gp, NAME.dat).\n\n";
   for (const Figure& f : figures) md << "- " << f.caption << "\n\n  ![" << f.caption << "](" << f.file << ")\n\n";

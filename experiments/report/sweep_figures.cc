@@ -39,6 +39,8 @@ struct LineMetric {
 constexpr LineMetric kLineMetrics[] = {
     {"success_ratio", "Overtake success ratio", true},
     {"attempts_per_cav", "Overtakes attempted per CAV", false},
+    {"successes_per_cav", "Successful overtakes per CAV", false},
+    {"sight_p50_m", "Sight distance behind a slower leader (median, m)", false},
 };
 
 // Keys whose values name a series on their own: the information mode (the paper's names)

@@ -5,3 +5,5 @@ overtake_add_test(control_controller_test SOURCES controller_test.cc LIBS overta
 overtake_add_test(control_candidate_problems_test SOURCES candidate_problems_test.cc
                   LIBS overtake::control overtake::solvers overtake::test_support LABELS unit TIMEOUT 120)
 overtake_add_test(control_shared_plans_test SOURCES shared_plans_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
+overtake_add_test(control_coverage_test SOURCES coverage_test.cc
+                  LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)

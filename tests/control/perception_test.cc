@@ -221,15 +221,15 @@ TEST(Coverage, SightIsTheCoveredStretchWithoutAHoleUpToTheRoadEnd) {
   const VehicleState ego = testing::Veh("ego", kForward, 100, 10);
   // The oncoming lane of a forward CAV is physical lane 1.
   std::vector<Coverage> covers = {{1, 100, 160, 5.0}, {1, 150, 300, 5.0}, {1, 320, 400, 5.0}, {0, 100, 900, 5.0}};
-  EXPECT_DOUBLE_EQ(OncomingSight(ego, covers, 2000, 5.0, 20.0), 200.0);  // hole at 300-320
+  EXPECT_DOUBLE_EQ(OncomingSight(ego, covers, {}, 2000, 5.0, 20.0), 200.0);  // hole at 300-320
   // A cover seen 1 s ago is shortened by 20 m at its far end.
   covers[1].time = 4.0;
-  EXPECT_DOUBLE_EQ(OncomingSight(ego, covers, 2000, 5.0, 20.0), 180.0);
+  EXPECT_DOUBLE_EQ(OncomingSight(ego, covers, {}, 2000, 5.0, 20.0), 180.0);
   // Covered to beyond the road end: the sight ends at the road end, where vehicles enter.
-  EXPECT_DOUBLE_EQ(OncomingSight(ego, {{1, 100, 2100, 5.0}}, 2000, 5.0, 20.0), 1900.0);
+  EXPECT_DOUBLE_EQ(OncomingSight(ego, {{1, 100, 2100, 5.0}}, {}, 2000, 5.0, 20.0), 1900.0);
   // A backward CAV looks towards x = 0 in physical lane 0.
   const VehicleState back = testing::Veh("b", kBackward, 500, 10);
-  EXPECT_DOUBLE_EQ(OncomingSight(back, {{0, 350, 500, 5.0}}, 2000, 5.0, 20.0), 150.0);
+  EXPECT_DOUBLE_EQ(OncomingSight(back, {{0, 350, 500, 5.0}}, {}, 2000, 5.0, 20.0), 150.0);
 }
 
 }  // namespace

@@ -10,6 +10,9 @@ if(TARGET overtake_sim)
   # Hand-built scenes for the safe profile's mechanisms and a regression run (about 20 s).
   overtake_add_cli_test(sim_safe_controller_scenes_test SOURCES safe_controller_scenes_test.cc
                         LIBS overtake::control LABELS sumo TIMEOUT 180)
+  # Cooperative perception of the oncoming lane: a rear cover closing the chain, a hidden HDV (about 10 s).
+  overtake_add_cli_test(sim_cooperative_perception_scenes_test SOURCES cooperative_perception_scenes_test.cc
+                        LABELS sumo TIMEOUT 180)
   # Plan sharing: a follower braking on its leader's plan, two CAVs contending for one stretch (about 5 s).
   overtake_add_cli_test(sim_plan_sharing_scenes_test SOURCES plan_sharing_scenes_test.cc LABELS sumo TIMEOUT 120)
   # Faults in the loop: failing and timed-out solves, vanishing vehicles, lost and late V2V,

@@ -1,0 +1,57 @@
+#include "experiments/report/why_no_pass.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "experiments/report/run_metrics.h"
+#include "experiments/sweep/toml_text.h"
+
+namespace overtake::experiments {
+namespace {
+
+// mean over the seeds of metric `name` in `g` (NaN when no seed has it).
+double MeanOf(const SeedGroup& g, const char* name) {
+  const SeedStatistics& s = g.metrics[MetricIndex(name)];
+  return s.n > 0 ? s.mean : std::nan("");
+}
+
+std::string Text(const char* format, double x) {
+  if (std::isnan(x)) return "–";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+}  // namespace
+
+std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
+  std::ostringstream md;
+  bool any = false;
+  for (const SeedGroup& g : aggregate.groups) any = any || MeanOf(g, "pass_decisions") > 0;
+  if (!any) return "";
+  md << "## Why no pass\n\nAt every decision of a CAV behind a same-direction own-lane leader slower than "
+     << "v̄ - 1 m/s (measured window): decisions per run, then their shares (means over the seeds of "
+     << "per-run counts, so pooled): no pass problem because an overtaker comes (yield), pass problem "
+     << "infeasible, left without a plan by a limit, planned but not better than staying, applied; and "
+     << "the sight distance at those decisions (m; mean over seeds of each run's 10th, 50th, 90th "
+     << "percentile; global mode: the road to its end).\n\n|";
+  for (const std::string& label : aggregate.labels) md << " " << label << " |";
+  md << " decisions/run | yield | infeasible | unsolved | not chosen | applied | sight p10 / p50 / p90 m |\n|";
+  for (std::size_t i = 0; i < aggregate.labels.size() + 7; ++i) md << "---|";
+  md << "\n";
+  for (const SeedGroup& g : aggregate.groups) {
+    const double n = MeanOf(g, "pass_decisions");
+    if (!(n > 0)) continue;
+    md << "|";
+    for (const Assignment& a : g.values) md << " " << DisplayText(a.value) << " |";
+    md << " " << Text("%.0f", n) << " |";
+    for (const char* outcome : {"pass_yield", "pass_infeasible", "pass_unsolved", "pass_not_chosen", "pass_applied"})
+      md << " " << Text("%.1f %%", 100 * MeanOf(g, outcome) / n) << " |";
+    md << " " << Text("%.0f", MeanOf(g, "sight_p10_m")) << " / " << Text("%.0f", MeanOf(g, "sight_p50_m")) << " / "
+       << Text("%.0f", MeanOf(g, "sight_p90_m")) << " |\n";
+  }
+  return md.str() + "\n";
+}
+
+}  // namespace overtake::experiments
