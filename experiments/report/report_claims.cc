@@ -89,9 +89,14 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
     int held = 0;
     std::vector<std::string> fails, unchecked;
   };
-  std::vector<Order> orders{{"success_ratio", "success ratio"}, {"attempts_per_cav", "attempts per CAV"}};
+  std::vector<Order> orders{{"success_ratio", "success ratio"},
+                            {"successes_per_cav", "successes per CAV"},
+                            {"attempts_per_cav", "attempts per CAV"}};
   double success_gain = 0, attempt_gain = 0;
   int gains = 0, points = 0;
+  // Successes per CAV of cooperative above single's with their 95 % intervals apart (ShownBand).
+  int apart = 0;
+  std::vector<std::string> not_apart;
   for (const auto& [x, modes] : grid.at) {
     // An init-capture: clang before 16 cannot capture a structured binding (C++20 P1091).
     auto mode = [&at = modes](const char* m) { auto it = at.find(m); return it == at.end() ? nullptr : it->second; };
@@ -108,6 +113,11 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
         order.fails.push_back(Num(x, "%g") + " (single " + Num(a) + ", cooperative " + Num(b) + ", global " + Num(c) + ")");
       }
     }
+    const Band b_single = ShownBand(single->metrics[MetricIndex("successes_per_cav")]);
+    const Band b_coop = ShownBand(coop->metrics[MetricIndex("successes_per_cav")]);
+    if (b_coop.lo > b_single.hi) ++apart;
+    else not_apart.push_back(Num(x, "%g") + " (single [" + Num(b_single.lo) + ", " + Num(b_single.hi) +
+                             "], cooperative [" + Num(b_coop.lo) + ", " + Num(b_coop.hi) + "])");
     const double s_single = Mean(single, "successes_per_cav"), s_coop = Mean(coop, "successes_per_cav");
     const double f_single = Mean(single, "attempts_per_cav") - s_single, f_coop = Mean(coop, "attempts_per_cav") - s_coop;
     if (s_single > 0 && f_single > 0) {
@@ -138,8 +148,13 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
     }
     md << ")\n";
   }
+  md << "- At every " << grid.x_key << ", cooperative makes more successful overtakes per CAV than single, with "
+     << "the 95 % intervals apart: " << Verdict(not_apart.empty()) << " (at " << apart << " of " << points << " points";
+  for (std::size_t k = 0; k < not_apart.size(); ++k) md << (k ? "; " : "; not at: ") << not_apart[k];
+  md << ")\n";
   if (gains == 0) {
-    md << "- The gain of cooperative over single is not measured: single has no successes or no failed attempts.\n";
+    md << "- The gain of cooperative over single is not measured as a ratio: single has no successes or no "
+          "failed attempts at any point (the paper: around " << Percent(kPaperCooperativeGain) << ").\n";
   } else {
     success_gain /= gains;
     attempt_gain /= gains;

@@ -33,6 +33,21 @@ Instance Empty(double v0 = 10.0) {
   return in;
 }
 
+TEST(VirtualObstacles, CapFirstSpeedBoundsUOneExactlyInEitherLane) {
+  for (int lane : {formulation::kOwnLane, formulation::kOncomingLane}) {
+    Instance in = Empty(10.0);
+    CapFirstSpeed(in, 11.0, "cap");
+    Plan plan = Constant(in, 11.0, lane);
+    EXPECT_TRUE(CheckFeasibility(in, plan).feasible) << "lane " << lane;
+    plan.u[0] = 11.0 + 1e-3;
+    EXPECT_FALSE(CheckFeasibility(in, plan).feasible) << "lane " << lane;
+    // Only step 1: a faster plan from step 2 on is untouched.
+    plan.u.assign(in.horizon, 13.0);
+    plan.u[0] = 11.0;
+    EXPECT_TRUE(CheckFeasibility(in, plan).feasible) << "lane " << lane;
+  }
+}
+
 TEST(VirtualObstacles, ClosedOncomingLaneForbidsExactlyItsSteps) {
   Instance in = Empty();
   CloseOncomingLane(in, 4, 6, "wall");

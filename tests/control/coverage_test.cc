@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "control/candidate_problems.h"
+#include "control/controller.h"
 #include "control/coverage.h"
 #include "control/instance_builder.h"
 #include "control/perception.h"
@@ -207,6 +208,39 @@ TEST(UnseenBehindKnown, ASlowKnownOncomingVehicleLeavesRoomForAPassThatTheUnboun
   EXPECT_TRUE(formulation::CheckFeasibility(*a.pass, with_bound.plan).feasible);
   EXPECT_EQ(*std::max_element(with_bound.plan.lane.begin(), with_bound.plan.lane.end()), formulation::kOncomingLane);
   EXPECT_EQ(without.status, solvers::Status::kInfeasible) << without.BriefReport();
+}
+
+
+TEST(PassOutcome, EachDecisionSaysWhatHappenedToThePass) {
+  ControlSettings control;
+  control.selection.oncoming_leaders = 4;
+  CavSettings held, free;
+  free.unseen_behind_known = false;
+  auto decide = [&](const Situation& s, const CavSettings& cav) {
+    Controller controller(solvers::Create("bnb"), control, cav);
+    return controller.Decide("ego", s).pass;
+  };
+  const Situation s = SlowOncomingScene(kFarEnd);
+  const PassOutcome with_bound = decide(s, held);
+  EXPECT_TRUE(with_bound == PassOutcome::kApplied || with_bound == PassOutcome::kNotChosen);
+  EXPECT_EQ(decide(s, free), PassOutcome::kInfeasible);
+  // An opposite-direction vehicle ahead in the own lane (an overtaker coming): no pass problem.
+  Situation yield = s;
+  const VehicleState overtaker = Veh("onc", kBackward, 295, 15, true);  // in the ego's lane, 195 m ahead
+  yield.selected = SelectVehicles(yield.frame, 100, {yield.selected[0].track, yield.selected[1].track,
+                                                     testing::TrackOf(overtaker, 0)}, control.selection);
+  yield.instance = BuildInstance(yield.ego, yield.frame, yield.selected, control, 4);
+  EXPECT_EQ(decide(yield, held), PassOutcome::kYield);
+  // A leader at the speed limit holds nobody back.
+  Situation fast = s;
+  fast.selected[0].track.state.speed = 20;
+  EXPECT_EQ(decide(fast, held), PassOutcome::kNoSlowerLeader);
+  // In the oncoming lane the pass is under way.
+  Situation out = s;
+  out.ego.opposite = true;
+  out.selected = SelectVehicles(out.frame, 100, {s.selected[0].track, s.selected[1].track}, control.selection);
+  out.instance = BuildInstance(out.ego, out.frame, out.selected, control, 4);
+  EXPECT_EQ(decide(out, held), PassOutcome::kInOncomingLane);
 }
 
 TEST(UnseenBehindKnown, AVehicleBeyondAHoleDoesNotHoldTheUnseenOne) {
