@@ -102,22 +102,24 @@ TEST(PlanSharingScenes, TwoCavsContendingForOneStretchExactlyOneGoes) {
   EXPECT_LE(std::stod(events[0].at("end_s")), std::stod(events[1].at("start_s")));  // one after the other
 }
 
-// b) HDVs 250 m apart: the two passes fit side by side. With plans each CAV knows the other
-// returns in time and both pass at 3.6 s, in their oncoming lanes at the same time with no
+// b) HDVs 270 m apart: the two passes fit side by side. With plans each CAV knows the other
+// returns in time and both pass at 4.6 s, in their oncoming lanes at the same time with no
 // conflict; without plans the B->A CAV goes first and the other, predicting it to stay in the
-// oncoming lane, waits until 29.1 s.
+// oncoming lane, waits until 32.1 s. (At 250 m this held until the pass plan kept the shield's
+// pull-out stopping distance, control.pull_out_cap: the pull-outs come a period later, at
+// 4.6 s instead of 3.6 s, and then 250 m no longer fits both.)
 TEST(PlanSharingScenes, CompatiblePlansPassSideBySide) {
-  const nlohmann::json with = HeadOn("head_on_250_plans", 250, true);
-  const nlohmann::json without = HeadOn("head_on_250_regression", 250, false);
+  const nlohmann::json with = HeadOn("head_on_270_plans", 270, true);
+  const nlohmann::json without = HeadOn("head_on_270_regression", 270, false);
   ASSERT_FALSE(with.empty());
   ASSERT_FALSE(without.empty());
-  ExpectCleanPasses(with, "head_on_250_plans");
-  ExpectCleanPasses(without, "head_on_250_regression");
-  EXPECT_GT(SamplesWithBothOut(ReadTrajectories("head_on_250_plans")), 0);
-  EXPECT_EQ(SamplesWithBothOut(ReadTrajectories("head_on_250_regression")), 0);
+  ExpectCleanPasses(with, "head_on_270_plans");
+  ExpectCleanPasses(without, "head_on_270_regression");
+  EXPECT_GT(SamplesWithBothOut(ReadTrajectories("head_on_270_plans")), 0);
+  EXPECT_EQ(SamplesWithBothOut(ReadTrajectories("head_on_270_regression")), 0);
   double last_start[2] = {0, 0};
   for (int on : {0, 1})
-    for (const auto& e : Events(on ? "head_on_250_plans" : "head_on_250_regression"))
+    for (const auto& e : Events(on ? "head_on_270_plans" : "head_on_270_regression"))
       last_start[on] = std::max(last_start[on], std::stod(e.at("start_s")));
   EXPECT_LT(last_start[1] + 10.0, last_start[0]);  // the second pass starts more than 10 s sooner
 }
