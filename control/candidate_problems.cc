@@ -14,7 +14,7 @@ const formulation::Vehicle* UnseenBound(const Situation& s, const formulation::I
   const formulation::Vehicle* bound = nullptr;
   double farthest = 0.0;
   const double known = std::min(s.oncoming_sight, s.fast_sight);  // nothing unknown of any kind before it
-  const int n = std::min(s.selected.size(), instance.vehicles.size());
+  const int n = static_cast<int>(std::min(s.selected.size(), instance.vehicles.size()));
   for (int p = 0; p < n; ++p) {
     const Selected& c = s.selected[p];
     if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
