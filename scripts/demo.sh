@@ -38,8 +38,9 @@ if "$overtake" sweep --help >/dev/null 2>&1; then
   echo "== the quick flow sweep (experiments/sweeps/quick.toml: 3 flows x 3 modes x 2 seeds) =="
   "$overtake" sweep --config experiments/sweeps/quick.toml --out "$out/sweep-quick" > "$out/sweep-quick.log" 2>&1
   "$overtake" report "$out/sweep-quick" > "$out/report-quick.log" 2>&1
-  # The report's table, narrowed to the paper's metrics (report.md has every column).
-  awk -F'|' '/^\| flow/ || /^\| [0-9]/ {printf "%-6s %-12s %-20s %-20s %-16s %-10s\n", $2, $3, $5, $6, $8, $18}' \
+  # The report's first table, narrowed to the paper's metrics (report.md has every column, and
+  # then the "Why no pass" table).
+  awk -F'|' '/^\| flow/ {t++} t == 1 && (/^\| flow/ || /^\| [0-9]/) {printf "%-6s %-12s %-20s %-20s %-16s %-10s\n", $2, $3, $5, $6, $8, $18}' \
     "$out/sweep-quick/report/report.md"
   echo "figures: $out/sweep-quick/report/*.png"
 fi
