@@ -84,13 +84,16 @@ double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& cover
 double LaneSight(const VehicleState& ego, int lane, const std::vector<Coverage>& covers, const std::vector<Track>& known,
                  double road_length, double now, double unseen_speed, bool lane_order) {
   const Frame frame{ego.dir, road_length};
-  // Known stretches as [near, far] in the ego's frame: covers aged at the far end, and bodies.
+  // Known stretches as [near, far] in the ego's frame: aged covers, and bodies.
   std::vector<std::pair<double, double>> spans;
   // The body [near, far] in the ego's frame, now, of the vehicle `id` that bounded a remembered
-  // part, when it is known and travels towards the ego (the lane's own direction).
+  // part, when it is known and travels in the lane's own direction.
   const int lane_dir = lane;  // physical lane l is the lane of direction l
+  // In the oncoming lane vehicles come towards the ego: an unknown one enters a part at its far
+  // end; in the own lane they move away: it enters at the near end, from behind.
+  const bool oncoming = lane_dir != ego.dir;
   auto bound_body = [&](const std::string& id) -> std::optional<std::pair<double, double>> {
-    if (id.empty() || lane_dir == ego.dir) return std::nullopt;
+    if (id.empty()) return std::nullopt;
     for (const Track& t : known)
       if (t.state.id == id && t.state.dir == lane_dir && PhysicalLane(t.state) == lane) {
         const double a = frame.S(t.state.x), b = frame.S(RearX(t.state));
@@ -101,10 +104,20 @@ double LaneSight(const VehicleState& ego, int lane, const std::vector<Coverage>&
   for (const Coverage& c : covers) {
     if (c.lane != lane) continue;
     const bool from_is_near = frame.S(c.from_x) <= frame.S(c.to_x);
+    const double aged = unseen_speed * std::max(0.0, now - c.time);
     double near = std::min(frame.S(c.from_x), frame.S(c.to_x));
-    double far = std::max(frame.S(c.from_x), frame.S(c.to_x)) - unseen_speed * std::max(0.0, now - c.time);
-    if (auto body = bound_body(from_is_near ? c.from_id : c.to_id)) near = std::min(near, body->second);
-    if (auto body = bound_body(from_is_near ? c.to_id : c.from_id); body && lane_order) far = std::max(far, body->first);
+    double far = std::max(frame.S(c.from_x), frame.S(c.to_x));
+    const auto near_body = bound_body(from_is_near ? c.from_id : c.to_id);
+    const auto far_body = bound_body(from_is_near ? c.to_id : c.from_id);
+    if (oncoming) {
+      far -= aged;
+      if (near_body) near = std::min(near, near_body->second);  // the stretch it left was its body
+      if (far_body && lane_order) far = std::max(far, far_body->first);
+    } else {
+      // The vehicle behind a part moves into it; in lane order nothing else can.
+      near = near_body && lane_order ? std::max(near, near_body->second) : near + aged;
+      if (far_body) far = std::max(far, far_body->first);  // the stretch the one ahead left
+    }
     if (far > near) spans.emplace_back(near, far);
   }
   for (const Track& t : known) {

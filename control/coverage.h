@@ -45,7 +45,10 @@ std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene
 // now reaches on to that vehicle (the stretch it left was its body). With `lane_order` (no
 // vehicle overtakes the one ahead of it in the lane unseen: cav.unseen_behind_known), one
 // bounded at its far end by a vehicle known now reaches that vehicle's body however old it is:
-// only that vehicle could have entered it from there.
+// only that vehicle could have entered it from there. In the ego's own lane (LaneSight with
+// lane = ego.dir) vehicles move away from the ego, so the ends swap roles: a part is aged at its
+// near end, in lane order it ends at the front of the known vehicle behind it, and it reaches on
+// to the rear of the known vehicle ahead of it.
 double OncomingSight(const VehicleState& ego, const std::vector<Coverage>& covers, const std::vector<Track>& known,
                      double road_length, double now, double unseen_speed, bool lane_order = false);
 

@@ -117,9 +117,14 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
   }
   for (const Message& m : received) covers.insert(covers.end(), m.coverage.begin(), m.coverage.end());
   k.tracks = MergeKnown(cav.id, own, received, time);
-  if (settings_.known_return_gap)
-    k.own_lane_sight = LaneSight(cav, cav.dir, covers, k.tracks, road_length_, time, settings_.unseen_speed);
   const std::vector<Coverage>& memory = Remember(cav, covers, k.tracks, time);
+  if (settings_.known_return_gap) {
+    // This period's covers of the own lane and, with cav.own_lane_memory, its remembered empty parts.
+    std::vector<Coverage> own_lane = covers;
+    own_lane.insert(own_lane.end(), memory.begin(), memory.end());
+    k.own_lane_sight = LaneSight(cav, cav.dir, own_lane, k.tracks, road_length_, time, settings_.unseen_speed,
+                                 settings_.unseen_behind_known);
+  }
   const double hdv_speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
   const bool order = settings_.unseen_behind_known;
   k.oncoming_sight = OncomingSight(cav, memory, k.tracks, road_length_, time, hdv_speed, order);
@@ -139,19 +144,22 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
 const std::vector<Coverage>& Perception::Remember(const VehicleState& cav, const std::vector<Coverage>& covers,
                                                   const std::vector<Track>& known, double time) {
   std::vector<Coverage>& memory = remembered_[cav.id];
-  const int lane = 1 - cav.dir;  // the physical lane of its oncoming traffic
   auto at = remembered_at_.find(cav.id);
   if (at == remembered_at_.end() || at->second < time) {
-    for (const Coverage& c : WithoutBodies(MergeCovers(covers, lane), known)) memory.push_back(c);
+    // Its oncoming lane; with cav.own_lane_memory (and a known return gap) its own lane too.
+    std::vector<int> lanes{1 - cav.dir};
+    if (settings_.known_return_gap && settings_.own_lane_memory) lanes.push_back(cav.dir);
+    for (int lane : lanes)
+      for (const Coverage& c : WithoutBodies(MergeCovers(covers, lane), known)) memory.push_back(c);
     remembered_at_[cav.id] = time;
   }
-  // Forget what is older than the memory, or aged away at the unseen HDVs' speed.
+  // Forget what is older than the memory, and oncoming-lane parts aged away at the unseen HDVs' speed.
   const double speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
   const double memory_s = settings_.cover_memory;
   memory.erase(std::remove_if(memory.begin(), memory.end(),
                               [&](const Coverage& c) {
                                 return time - c.time > memory_s + 1e-9 ||
-                                       c.to_x - c.from_x <= speed * std::max(0.0, time - c.time);
+                                       (c.lane != cav.dir && c.to_x - c.from_x <= speed * std::max(0.0, time - c.time));
                               }),
                memory.end());
   return memory;

@@ -37,6 +37,7 @@ struct CavSettings {
   // Cooperative perception (beyond the paper; coverage.h, candidate_problems.h):
   bool rear_covers = true;           // a CAV's cover also runs back to its sensed follower (and the other lane behind)
   bool known_return_gap = false;     // a pass returns into its own lane only within the stretch known ahead (off: measured)
+  bool own_lane_memory = true;       // with known_return_gap: the own lane's covers are remembered too
   int relay_hops = 1;                // a CAV forwards the messages it received last period, up to this many hops (0: none)
   double cover_memory = 20.0;        // covers (own and received) are remembered this long, aged at their far end, s
   // Top speed of an unseen HDV, m/s: an unseen vehicle within the stretch that V2V keeps free of

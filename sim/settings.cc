@@ -86,6 +86,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.cover_memory = c.Number("cav.cover_memory", v.cover_memory);
   v.relay_hops = c.Integer("cav.relay_hops", v.relay_hops);
   v.known_return_gap = c.Boolean("cav.known_return_gap", v.known_return_gap);
+  v.own_lane_memory = c.Boolean("cav.own_lane_memory", v.own_lane_memory);
   // The HDVs' top desired speed (Krauss never exceeds it): the fastest an unseen HDV can come.
   v.unseen_hdv_speed = c.Number("cav.unseen_hdv_speed", std::min(v.unseen_speed, HdvDesiredSpeed(t, 2.0)));
   // The rule's assumption (no vehicle overtakes its oncoming leader unseen) fails when HDVs overtake.

@@ -280,6 +280,22 @@ TEST(RememberedCovers, KeepOnlyTheEmptyPartsAndFollowTheVehicleThatBoundedThem) 
   EXPECT_DOUBLE_EQ(OncomingSight(ego, parts, {}, kL, 2.0, 12.0, true), 76.0);
 }
 
+
+TEST(RememberedCovers, InTheOwnLaneAPartIsEnteredFromBehind) {
+  // The own lane of a forward ego is physical lane 0. A part 150-300 remembered 2 s ago, bounded
+  // behind by the ego's leader (front at 150 then) and ahead by a vehicle whose rear was at 300.
+  const VehicleState ego = Veh("ego", kForward, 100, 10);
+  const Coverage part{0, 150, 300, 3.0, "lead", "ahead"};
+  const Track lead = testing::TrackOf(Veh("lead", kForward, 170, 10), 5.0);    // body 165-170 now
+  const Track ahead = testing::TrackOf(Veh("ahead", kForward, 330, 10), 5.0);  // body 325-330
+  const std::vector<Coverage> own = {{0, 100, 170, 5.0}, part};  // the ego's own cover reaches its leader's front
+  // In lane order the part starts at the leader's front now (170) and reaches the rear of the
+  // vehicle ahead (325), then its body: the chain 100-330.
+  EXPECT_DOUBLE_EQ(LaneSight(ego, 0, own, {lead, ahead}, kL, 5.0, 20.0, true), 230.0);
+  // Without lane order the part is aged at its near end: 150 + 40 = 190 > 170, a hole.
+  EXPECT_DOUBLE_EQ(LaneSight(ego, 0, own, {lead, ahead}, kL, 5.0, 20.0, false), 70.0);
+}
+
 TEST(Relay, ForwardsOneHopFurtherWithoutNestingAndNeverBackToItsSender) {
   Message a;
   a.sender = "a";
