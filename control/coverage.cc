@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace overtake::control {
@@ -27,9 +28,26 @@ std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene
                                      double road_length, double time, bool rear) {
   const Visibility vis = ComputeVisibility(cav, scene, sensor, road_length);
   const int lane = PhysicalLane(cav);
-  // `range` metres from the front, forward (sign +1) or backward (sign -1) along the CAV's direction.
+  const Frame frame{cav.dir, road_length};
+  const double s = frame.S(cav.x);
+  // A cover ends where the sensor saw a vehicle it does not report (the observed set holds at
+  // most max_observed): what it reports is all that is known in a cover.
+  std::vector<bool> reported(scene.size(), false);
+  for (int i : ObservedSet(cav, scene, sensor, road_length)) reported[i] = true;
+  auto unreported_at = [&](int l, double sign) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      const VehicleState& p = scene[i];
+      if (reported[i] || p.id == cav.id || PhysicalLane(p) != l) continue;
+      const double a = sign * (frame.S(p.x) - s), b = sign * (frame.S(RearX(p)) - s);
+      if (std::max(a, b) >= 0) d = std::min(d, std::max(0.0, std::min(a, b)));
+    }
+    return d;
+  };
+  // `range` metres from the front, forward (sign +1) or backward (sign -1) along the CAV's
+  // direction, cut at the nearest vehicle it saw there and does not report.
   auto stretch = [&](int l, double range, double sign) {
-    const double far = cav.x + sign * DirSign(cav.dir) * range;
+    const double far = cav.x + sign * DirSign(cav.dir) * std::min(range, unreported_at(l, sign));
     return Coverage{l, std::min(cav.x, far), std::max(cav.x, far), time};
   };
   std::vector<Coverage> out{stretch(lane, vis.leader_range, 1), stretch(1 - lane, vis.adjacent_range, 1)};

@@ -24,7 +24,8 @@ struct Coverage {
   std::string from_id{}, to_id{};
 };
 
-// The sensor's cover (sensing.h). Forward, from its front in its direction of travel: L_d
+// The sensor's cover (sensing.h), cut at the nearest vehicle in it that the observed set
+// leaves out (at most max_observed are reported). Forward, from its front in its direction of travel: L_d
 // along its current physical lane and L_v along the other one. With `rear` (beyond the
 // paper; cav.rear_covers), also backward, by the same occlusion model mirrored at its
 // follower: R_d = min(|z_f|, L_s) along its current lane, where z_f < 0 is the follower's z

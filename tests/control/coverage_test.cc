@@ -50,6 +50,20 @@ TEST(RearCover, RunsBackToTheSensedFollowerAndMirrorsTheOcclusion) {
   EXPECT_NE(Find(back, 0, 500, 650), nullptr);
 }
 
+TEST(RearCover, ACoverEndsAtTheFirstVehicleTheSensorDoesNotReport) {
+  // No leader: L_v = L_s = 150 m of the other lane. Six oncoming vehicles 20 m apart from 40 m
+  // on; the observed set reports at most five, the nearest first: the sixth, at 140-145 m, is
+  // seen and not reported, so the cover ends at its near end.
+  Scene scene = {Veh("cav", kForward, 100, 15, false, true)};
+  for (int k = 0; k < 6; ++k) scene.push_back(Veh("o" + std::to_string(k), kBackward, 140 + 20 * k, 10));
+  const SensorSettings sensor;
+  const std::vector<Coverage> covers = SensorCoverage(scene[0], scene, sensor, kL, 0.0);
+  EXPECT_NE(Find(covers, 1, 100, 240), nullptr);
+  SensorSettings more = sensor;
+  more.max_observed = 7;
+  EXPECT_NE(Find(SensorCoverage(scene[0], scene, more, kL, 0.0), 1, 100, 250), nullptr);
+}
+
 TEST(ChainOfCovers, KnownBodiesBridgeAndHolesStopIt) {
   const VehicleState ego = Veh("ego", kForward, 100, 10);
   const std::vector<Coverage> covers = {{1, 100, 224, 5.0}, {1, 230, 300, 5.0}};
