@@ -28,8 +28,7 @@ const formulation::Vehicle* UnseenBound(const Situation& s, const formulation::I
 void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::Instance& instance) {
   if (!(s.oncoming_sight < kUnlimitedSight)) return;
   // Beyond the sight an unseen HDV; beyond the fast sight (CAVs known within V2V range), anything.
-  const double hdv_speed = std::min(cav.unseen_hdv_speed, cav.unseen_speed);
-  const UnseenReach reach{s.oncoming_sight, hdv_speed, s.fast_sight, cav.unseen_speed};
+  const UnseenReach reach{s.oncoming_sight, cav.UnseenHdvSpeed(), s.fast_sight, cav.unseen_speed};
   if (cav.unseen_behind_known) {
     AddUnseenOncoming(instance, reach, kUnseenId, UnseenBound(s, instance));
     return;

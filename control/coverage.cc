@@ -8,6 +8,12 @@
 namespace overtake::control {
 namespace {
 
+// A vehicle's body [near, far] in `frame`.
+std::pair<double, double> BodySpan(const Frame& frame, const VehicleState& v) {
+  const double a = frame.S(v.x), b = frame.S(RearX(v));
+  return {std::min(a, b), std::max(a, b)};
+}
+
 // Distance |z_f| from the CAV's front back to its follower's front in its current lane
 // (front-to-front, as L_d is to the leader), or L_s when none is within range.
 double RearRange(const VehicleState& cav, const Scene& scene, double range, double road_length) {
@@ -39,8 +45,10 @@ std::vector<Coverage> SensorCoverage(const VehicleState& cav, const Scene& scene
     for (std::size_t i = 0; i < scene.size(); ++i) {
       const VehicleState& p = scene[i];
       if (reported[i] || p.id == cav.id || PhysicalLane(p) != l) continue;
-      const double a = sign * (frame.S(p.x) - s), b = sign * (frame.S(RearX(p)) - s);
-      if (std::max(a, b) >= 0) d = std::min(d, std::max(0.0, std::min(a, b)));
+      const auto [lo, hi] = BodySpan(frame, p);
+      // Its body from the front along `sign`: [near, far] = sign > 0 ? [lo - s, hi - s] : [s - hi, s - lo].
+      const double near = sign > 0 ? lo - s : s - hi, far = sign > 0 ? hi - s : s - lo;
+      if (far >= 0) d = std::min(d, std::max(0.0, near));
     }
     return d;
   };
@@ -113,10 +121,7 @@ double LaneSight(const VehicleState& ego, int lane, const std::vector<Coverage>&
   auto bound_body = [&](const std::string& id) -> std::optional<std::pair<double, double>> {
     if (id.empty()) return std::nullopt;
     for (const Track& t : known)
-      if (t.state.id == id && t.state.dir == lane_dir && PhysicalLane(t.state) == lane) {
-        const double a = frame.S(t.state.x), b = frame.S(RearX(t.state));
-        return std::make_pair(std::min(a, b), std::max(a, b));
-      }
+      if (t.state.id == id && t.state.dir == lane_dir && PhysicalLane(t.state) == lane) return BodySpan(frame, t.state);
     return std::nullopt;
   };
   for (const Coverage& c : covers) {
@@ -138,17 +143,17 @@ double LaneSight(const VehicleState& ego, int lane, const std::vector<Coverage>&
     }
     if (far > near) spans.emplace_back(near, far);
   }
-  for (const Track& t : known) {
-    if (PhysicalLane(t.state) != lane || t.state.id == ego.id) continue;
-    const double a = frame.S(t.state.x), b = frame.S(RearX(t.state));
-    spans.emplace_back(std::min(a, b), std::max(a, b));
-  }
+  for (const Track& t : known)
+    if (PhysicalLane(t.state) == lane && t.state.id != ego.id) spans.push_back(BodySpan(frame, t.state));
+  return ChainReach(std::move(spans), frame.S(ego.x), road_length);
+}
+
+double ChainReach(std::vector<std::pair<double, double>> spans, double start, double road_length) {
   std::sort(spans.begin(), spans.end());
-  const double start = frame.S(ego.x);
   double reach = start;
   for (const auto& [near, far] : spans)
     if (near <= reach + 1e-6) reach = std::max(reach, far);
-  // Vehicles enter at the road end: a cover that reaches it ends there.
+  // Vehicles enter at the road end: a chain that reaches it ends there.
   return std::min(reach, road_length) - start;
 }
 

@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/scene.h"
@@ -64,6 +65,10 @@ std::vector<Coverage> MergeCovers(const std::vector<Coverage>& covers, int lane)
 
 // `covers` less the bodies [rear, front] of the `known` vehicles in their lanes: the empty parts.
 std::vector<Coverage> WithoutBodies(const std::vector<Coverage>& covers, const std::vector<Track>& known);
+
+// How far from `start` the stretches [near, far] (in one frame) reach without a hole, up to the
+// road end: the chain both the sight and the CAV-known reach (relay.h) are made of.
+double ChainReach(std::vector<std::pair<double, double>> spans, double start, double road_length);
 
 inline constexpr double kUnlimitedSight = std::numeric_limits<double>::infinity();
 

@@ -125,7 +125,7 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
     k.own_lane_sight = LaneSight(cav, cav.dir, own_lane, k.tracks, road_length_, time, settings_.unseen_speed,
                                  settings_.unseen_behind_known);
   }
-  const double hdv_speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
+  const double hdv_speed = settings_.UnseenHdvSpeed();
   const bool order = settings_.unseen_behind_known;
   k.oncoming_sight = OncomingSight(cav, memory, k.tracks, road_length_, time, hdv_speed, order);
   k.fast_sight = OncomingSight(cav, memory, k.tracks, road_length_, time, settings_.unseen_speed, order);
@@ -133,9 +133,9 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
   // an unknown vehicle nearer than comm_range is an HDV (up to the road end, where CAVs enter).
   const bool perfect_links = settings_.mode == Mode::kCooperative && settings_.v2v_loss == 0 && settings_.v2v_delay == 0;
   if (perfect_links && hdv_speed < settings_.unseen_speed) {
-    const double known = settings_.relay_hops > 0 ? CavKnownReach(cav, delivered, settings_.comm_range,
-                                                                  settings_.unseen_speed, period_, road_length_)
-                                                  : std::min(settings_.comm_range, road_length_ - Frame{cav.dir, road_length_}.S(cav.x));
+    // Without relays the known stretch is the ego's own range: CavKnownReach with no senders.
+    const double known = CavKnownReach(cav, settings_.relay_hops > 0 ? delivered : std::vector<Message>{},
+                                       settings_.comm_range, settings_.unseen_speed, period_, road_length_);
     k.fast_sight = std::max(k.fast_sight, known);
   }
   return k;
@@ -154,7 +154,7 @@ const std::vector<Coverage>& Perception::Remember(const VehicleState& cav, const
     remembered_at_[cav.id] = time;
   }
   // Forget what is older than the memory, and oncoming-lane parts aged away at the unseen HDVs' speed.
-  const double speed = std::min(settings_.unseen_hdv_speed, settings_.unseen_speed);
+  const double speed = settings_.UnseenHdvSpeed();
   const double memory_s = settings_.cover_memory;
   memory.erase(std::remove_if(memory.begin(), memory.end(),
                               [&](const Coverage& c) {

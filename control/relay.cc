@@ -1,5 +1,7 @@
 #include "control/relay.h"
 
+#include "control/coverage.h"
+
 #include <algorithm>
 #include <utility>
 
@@ -39,11 +41,7 @@ double CavKnownReach(const VehicleState& ego, const std::vector<Message>& delive
   for (const Message& m : delivered)
     if (m.hops == 0 && m.relays_last_period && half > 0)
       windows.emplace_back(frame.S(m.sender_x) - half, frame.S(m.sender_x) + half);
-  std::sort(windows.begin(), windows.end());
-  double reach = start;
-  for (const auto& [near, far] : windows)
-    if (near <= reach + 1e-6) reach = std::max(reach, far);
-  return std::min(reach, road_length) - start;
+  return ChainReach(std::move(windows), start, road_length);
 }
 
 }  // namespace overtake::control

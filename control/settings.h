@@ -43,6 +43,8 @@ struct CavSettings {
   // Top speed of an unseen HDV, m/s: an unseen vehicle within the stretch that V2V keeps free of
   // unknown CAVs is an HDV (sim/settings.cc defaults it to the HDVs' top desired speed; >= unseen_speed: off).
   double unseen_hdv_speed = 20.0;
+  // The speed an unseen HDV is assumed at: never more than any unseen vehicle's.
+  double UnseenHdvSpeed() const { return unseen_hdv_speed < unseen_speed ? unseen_hdv_speed : unseen_speed; }
   // The unseen oncoming vehicle stays behind the farthest known oncoming vehicle before the end of
   // the sight: in a lane no vehicle gets ahead of the one in front of it while HDVs do not overtake
   // (sim/settings.cc turns it off under traffic.hdv_opposite_overtaking = true).
