@@ -189,7 +189,7 @@ Decision Controller::Fallback(const std::string& cav, const Problems& problems, 
 Decision Controller::Decide(const std::string& cav, const Situation& situation) {
   if (settings_.profile == Profile::kPaper) return Decide(cav, situation.instance);
   Decision d = DecideSafe(cav, situation);
-  d.shield = ApplySafetyShield(situation, settings_, d.target_speed, d.target_lane);
+  d.shield = ApplySafetyShield(situation, settings_, cav_.unseen_speed, d.target_speed, d.target_lane);
   return d;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+
 namespace overtake::control {
 namespace {
 
@@ -34,10 +35,21 @@ LaneGaps GapsIn(const Situation& s, int lane) {
   return g;
 }
 
+// Whether an oncoming threat in the ego's lane is closer than the emergency head-on time: the
+// nearest known oncoming vehicle, or an unseen one at the sight end (min(sight, fast sight)
+// ahead, coming at unseen_speed), which stands for whatever enters at the road end too.
+bool HeadOnEmergency(const Situation& s, const LaneGaps& here, double emergency_s, double unseen_speed) {
+  const double v0 = s.ego.speed;
+  if (here.head_on < kInf && here.head_on < (v0 + here.head_on_speed) * emergency_s) return true;
+  if (s.frame.Lane(s.ego) != formulation::kOncomingLane) return false;
+  const double sight = std::min(s.oncoming_sight, s.fast_sight);
+  return sight < kInf && sight < (v0 + unseen_speed) * emergency_s;
+}
+
 }  // namespace
 
-ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& settings, double& target_speed,
-                                int& target_lane) {
+ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& settings, double unseen_speed,
+                                double& target_speed, int& target_lane) {
   ShieldOutcome out;
   const SafetyModel& m = settings.safety;
   const double period = settings.period;
@@ -48,9 +60,7 @@ ShieldOutcome ApplySafetyShield(const Situation& s, const ControlSettings& setti
     const LaneGaps target = GapsIn(s, target_lane);
     bool free = target.ahead >= m.min_gap && target.behind >= m.min_gap;
     if (target_lane == formulation::kOwnLane) {
-      const LaneGaps here = GapsIn(s, lane);
-      const double closing = v0 + here.head_on_speed;
-      const bool emergency = here.head_on < kInf && here.head_on < closing * settings.emergency_head_on_s;
+      const bool emergency = HeadOnEmergency(s, GapsIn(s, lane), settings.emergency_head_on_s, unseen_speed);
       const double speed = std::min(v0, target_speed);
       const bool comfortable = target.behind >= FollowerComfortGap(target.behind_speed, speed, m);
       free = free && (comfortable || emergency);

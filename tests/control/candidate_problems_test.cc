@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "control/candidate_problems.h"
+#include "control/coverage.h"
 #include "control/safe_distance.h"
 #include "control/safety_shield.h"
 #include "control/stay_plan.h"
@@ -175,6 +176,8 @@ TEST(SafeDistance, FollowerComfortGapByHand) {
   EXPECT_DOUBLE_EQ(FollowerComfortGap(5, 15, m), 2.5);
 }
 
+constexpr double kUnseen = 20.0;  // cav.unseen_speed
+
 TEST(SafetyShield, VetoesACutInAndCapsSpeedBehindASlowLeader) {
   ControlSettings settings;
   Situation s;
@@ -184,19 +187,46 @@ TEST(SafetyShield, VetoesACutInAndCapsSpeedBehindASlowLeader) {
   s.selected = {Selected{testing::TrackOf(follower, 0), formulation::kOwnLane, 92, -8}};
   double speed = 8;
   int lane = formulation::kOwnLane;
-  EXPECT_TRUE(ApplySafetyShield(s, settings, speed, lane).change_vetoed);
+  EXPECT_TRUE(ApplySafetyShield(s, settings, kUnseen, speed, lane).change_vetoed);
   EXPECT_EQ(lane, formulation::kOncomingLane);
   // The same follower 40 m back: the return is allowed.
   s.selected[0].s0 = 55, s.selected[0].z = -45, s.selected[0].track.state.x = 55;
   lane = formulation::kOwnLane;
-  EXPECT_FALSE(ApplySafetyShield(s, settings, speed, lane).change_vetoed);
+  EXPECT_FALSE(ApplySafetyShield(s, settings, kUnseen, speed, lane).change_vetoed);
   // In the own lane 6 m behind a standing vehicle at 15 m/s: capped to the hardest braking.
   s.ego = testing::Veh("ego", kForward, 100, 15, false, true);
   const VehicleState stopped = testing::Veh("stop", kForward, 111, 0);
   s.selected = {Selected{testing::TrackOf(stopped, 0), formulation::kOwnLane, 111, 11}};
   speed = 15, lane = formulation::kOwnLane;
-  EXPECT_TRUE(ApplySafetyShield(s, settings, speed, lane).speed_capped);
+  EXPECT_TRUE(ApplySafetyShield(s, settings, kUnseen, speed, lane).speed_capped);
   EXPECT_DOUBLE_EQ(speed, 15 + settings.limits.a_min * settings.period);
+}
+
+// In the oncoming lane, the unseen vehicle at the sight end is a head-on threat like a known one:
+// closer than the emergency head-on time, the return takes the physically free gap that the
+// follower's comfort gap would refuse. Ego at 8 m/s, the unseen vehicle at 20 m/s: closing 28 m/s,
+// emergency within 2 s x 28 = 56 m of sight.
+TEST(SafetyShield, UnseenVehicleAtTheSightEndWaivesTheComfortGap) {
+  ControlSettings settings;
+  ASSERT_DOUBLE_EQ(settings.emergency_head_on_s, 2.0);
+  Situation s;
+  s.frame = Frame{kForward, 2000};
+  s.ego = testing::Veh("ego", kForward, 100, 8, true, true);
+  const VehicleState follower = testing::Veh("hdv", kForward, 92, 11);  // 3 m behind, faster: no comfort gap
+  s.selected = {Selected{testing::TrackOf(follower, 0), formulation::kOwnLane, 92, -8}};
+  auto vetoed_at_sight = [&](double sight) {
+    s.oncoming_sight = s.fast_sight = sight;
+    double speed = 8;
+    int lane = formulation::kOwnLane;
+    return ApplySafetyShield(s, settings, kUnseen, speed, lane).change_vetoed;
+  };
+  EXPECT_TRUE(vetoed_at_sight(60));
+  EXPECT_FALSE(vetoed_at_sight(50));
+  // With everything known (unlimited sight), nothing unseen waives it.
+  EXPECT_TRUE(vetoed_at_sight(kUnlimitedSight));
+  // A physically blocked gap stays refused, emergency or not.
+  s.selected[0].s0 = 96, s.selected[0].z = -4, s.selected[0].track.state.x = 96;  // 1 m behind
+  EXPECT_TRUE(vetoed_at_sight(10));
 }
 
 // A pull-out period: the change may never happen (SUMO refuses it), so u(1) keeps the stopping
@@ -213,7 +243,7 @@ TEST(SafetyShield, PullOutKeepsTheStoppingDistanceInTheOwnLane) {
   s.selected = {Selected{testing::TrackOf(leader, 0), formulation::kOwnLane, 115, 15}};
   double speed = 17;
   int lane = formulation::kOncomingLane;
-  const ShieldOutcome out = ApplySafetyShield(s, settings, speed, lane);
+  const ShieldOutcome out = ApplySafetyShield(s, settings, kUnseen, speed, lane);
   EXPECT_FALSE(out.change_vetoed);
   EXPECT_EQ(lane, formulation::kOncomingLane);
   EXPECT_TRUE(out.speed_capped);
