@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "control/needed_sight.h"
 #include "control/safety_shield.h"
 #include "control/settings.h"
 #include "control/situation.h"
@@ -100,6 +101,11 @@ class Controller {
   // The paper's controller: solves the CAV's instance (time limit, warm start) and returns
   // u(1), D(1); on no plan, the two-stage fallback (and the CAV's previous plan is dropped).
   Decision Decide(const std::string& cav, const formulation::Instance& instance);
+  // The sight the pass of `situation` needs (needed_sight.h), by the controller's backend: no
+  // warm start, no observer, no CAV's previous plan touched, so the decisions stay as they are.
+  std::optional<NeededSight> MeasureNeededSight(const Situation& situation) {
+    return control::MeasureNeededSight(situation, settings_, cav_, *backend_);
+  }
   // Forgets a CAV that left the road.
   void Forget(const std::string& cav) { previous_.erase(cav); }
 

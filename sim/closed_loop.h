@@ -59,6 +59,11 @@ class ClosedLoop {
   // The MI-MPC instance of `cav`: its known tracks (with this period's lane-change intents
   // of the CAVs that decided before it), the selected vehicles and their predictions.
   control::Situation Predict(const control::VehicleState& cav, double time);
+  // sim.sight_needed_every: the sight the pass of `situation` needs, at every N-th measured
+  // decision behind a slower leader with a pass problem (infinite: blocked at every sight);
+  // nullopt when not sampled. Off under solver faults (the extra solves would draw them).
+  std::optional<double> SampleNeededSight(const control::Situation& situation, const control::Decision& decision,
+                                          bool measured);
   // Speed ramp and lane command of one decision; counts lane changes SUMO refused.
   void Actuate(const control::VehicleState& cav, const control::Decision& decision);
   // faults.vehicle_removal: after the period's decisions, a vehicle near a CAV vanishes.
@@ -101,6 +106,7 @@ class ClosedLoop {
   // lane at its next decision had the change refused by SUMO (counted, not corrected).
   std::set<std::string> pending_out_;
   long lane_changes_refused_ = 0;
+  long pass_questions_ = 0;  // measured decisions behind a slower leader with a pass problem (SampleNeededSight)
   double period_time_ = 0.0;  // the time of the current control period (names dumped instances)
   std::chrono::steady_clock::time_point wall_start_, last_progress_;
 };

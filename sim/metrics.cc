@@ -72,6 +72,11 @@ void Metrics::OnPass(control::PassOutcome outcome, double sight, bool measured) 
     sight_behind_leader_.push_back(sight);
 }
 
+void Metrics::OnNeededSight(double needed) {
+  if (std::isfinite(needed)) sight_needed_.push_back(needed);
+  else ++sight_needed_blocked_;
+}
+
 void Metrics::OnPrediction(const std::vector<control::Selected>& selected, bool measured) {
   if (!measured) return;
   for (const control::Selected& c : selected) {
@@ -164,6 +169,12 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
     const SampleStats sight = ComputeStats(sight_behind_leader_);
     j["sight_behind_leader_m"] = {{"count", sight.count}, {"mean", sight.mean}, {"p10", sight.p10},
                                   {"p50", sight.p50}, {"p90", sight.p90}};
+    if (!sight_needed_.empty() || sight_needed_blocked_ > 0) {
+      const SampleStats need = ComputeStats(sight_needed_);
+      j["sight_needed_behind_leader_m"] = {{"count", need.count}, {"blocked", sight_needed_blocked_},
+                                           {"mean", need.mean}, {"p10", need.p10}, {"p50", need.p50},
+                                           {"p90", need.p90}};
+    }
     j["shield_speed_caps"] = speed_caps_;
     j["shield_changes_vetoed"] = changes_vetoed_;
   }

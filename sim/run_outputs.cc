@@ -27,7 +27,8 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
                                    "ended_by", "min_ttc_s", "conflicts", "standoffs"}),
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
-                                   "vehicles", "plan", "shield", "period_ms", "period_cpu_ms", "sight_m", "pass"}),
+                                   "vehicles", "plan", "shield", "period_ms", "period_cpu_ms", "sight_m", "pass",
+                                   "sight_needed_m"}),
       trajectories_(out / "trajectories.csv",
                     {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
       dump_dir_(std::move(dump_dir)),
@@ -44,7 +45,8 @@ void RunOutputs::Attempt(const sim::Attempt& a, bool measured, const AttemptSafe
 }
 
 void RunOutputs::Solve(double time, const control::VehicleState& cav, const std::string& backend,
-                       const control::Situation& situation, const control::Decision& d) {
+                       const control::Situation& situation, const control::Decision& d,
+                       std::optional<double> sight_needed) {
   const formulation::Instance& instance = situation.instance;
   // Unlimited sight (global mode: the whole road) is an empty cell.
   const double sight = situation.oncoming_sight;
@@ -56,7 +58,8 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                std::to_string(instance.ego.lane), std::to_string(d.target_lane), io::CsvNumber(cav.speed), io::CsvNumber(d.target_speed),
                std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield),
                io::CsvNumber(control::PeriodSolveMs(d)), io::CsvNumber(control::PeriodCpuMs(d)),
-               std::isfinite(sight) ? io::CsvNumber(sight) : "", std::string(config::ToString(d.pass))});
+               std::isfinite(sight) ? io::CsvNumber(sight) : "", std::string(config::ToString(d.pass)),
+               !sight_needed ? "" : std::isfinite(*sight_needed) ? io::CsvNumber(*sight_needed) : "inf"});
 }
 
 void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_view problem,

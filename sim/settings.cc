@@ -19,6 +19,7 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(road.lane_width > 0)) return fail("road.lane_width: must be > 0");
   if (!(run.duration > 0)) return fail("sim.duration: must be > 0");
   if (!(run.warmup >= 0)) return fail("sim.warmup: must be >= 0");
+  if (run.sight_needed_every < 0) return fail("sim.sight_needed_every: must be >= 0 (0: off)");
   if (!(run.step > 0 && run.step <= control.period)) return fail("sim.step: must be in (0, control.period]");
   {
     const double r = control.period / run.step;
@@ -49,6 +50,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   run.collision_action = c.String("sim.collision_action", run.collision_action);
   run.progress_interval = c.Number("sim.progress_interval", run.progress_interval);
   run.sumo_ssm = c.Boolean("sim.sumo_ssm", run.sumo_ssm);
+  run.sight_needed_every = c.Integer("sim.sight_needed_every", run.sight_needed_every);
   // Each name once, in the order given; a name that is none of the outputs is a ConfigError
   // naming the key and listing the options.
   for (const std::string& name : c.StringList("sim.sumo_outputs", {})) {

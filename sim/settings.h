@@ -29,6 +29,9 @@ struct RunSettings {
   std::string collision_action = "remove";  // SUMO --collision.action
   double progress_interval = 5.0;    // wall seconds between progress lines on stderr (0: off)
   bool sumo_ssm = false;             // SUMO's SSM device, HDV emergency warnings (sim/sumo_ssm.h)
+  // Every N-th measured decision behind a slower leader (safe profile) also measures the sight
+  // its pass needs (control/needed_sight.h); 0: never. Extra solves, outside the period's timing.
+  int sight_needed_every = 0;
   std::vector<SumoOutput> sumo_outputs;  // SUMO's own output files in the run folder (sim/sumo_outputs.h)
 };
 

@@ -89,9 +89,9 @@ std::string ClaimsMarkdown(const SeedAggregate& aggregate, double control_period
     int held = 0;
     std::vector<std::string> fails, unchecked;
   };
-  std::vector<Order> orders{{"success_ratio", "success ratio"},
-                            {"successes_per_cav", "successes per CAV"},
-                            {"attempts_per_cav", "attempts per CAV"}};
+  std::vector<Order> orders{{"success_ratio", "success ratio", 0, {}, {}},
+                            {"successes_per_cav", "successes per CAV", 0, {}, {}},
+                            {"attempts_per_cav", "attempts per CAV", 0, {}, {}}};
   double success_gain = 0, attempt_gain = 0;
   int gains = 0, points = 0;
   // Successes per CAV of cooperative above single's with their 95 % intervals apart (ShownBand).

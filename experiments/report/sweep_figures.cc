@@ -30,17 +30,21 @@ constexpr XAxis kXAxes[] = {
     {"traffic.penetration", "penetration", "CAV penetration", "CAV penetration (share of inserted vehicles)"},
 };
 
-// A metric plotted over an x axis.
+// A metric plotted over an x axis, with an optional companion metric drawn dashed in each
+// series' colour where any group has it.
 struct LineMetric {
   const char* column;
   const char* title;  // first title line, "... over <x>" appended
   bool unit_range;    // y in [0, 1]
+  const char* companion = nullptr;       // metric column
+  const char* companion_name = nullptr;  // appended to the series title
 };
 constexpr LineMetric kLineMetrics[] = {
     {"success_ratio", "Overtake success ratio", true},
     {"attempts_per_cav", "Overtakes attempted per CAV", false},
     {"successes_per_cav", "Successful overtakes per CAV", false},
-    {"sight_p50_m", "Sight distance behind a slower leader (median, m)", false},
+    {"sight_p50_m", "Sight distance behind a slower leader (median, m; dashed: the sight the pass needs)", false,
+     "sight_needed_p50_m", "needed"},
 };
 
 // Keys whose values name a series on their own: the information mode (the paper's names)
@@ -162,6 +166,12 @@ std::string LineData(const std::vector<Series>& series, std::size_t metric) {
   return d.str();
 }
 
+bool SeriesHas(const Series& series, std::size_t metric) {
+  for (const auto& point : series.points)
+    if (!std::isnan(point.second->metrics[metric].mean)) return true;
+  return false;
+}
+
 bool Draw(const fs::path& dir, const std::string& name, const std::string& data, const std::string& body,
           std::vector<std::string>* problems) {
   io::AtomicWriteFile(dir / (name + ".dat"), data);
@@ -193,12 +203,23 @@ void DrawLineFigures(const fs::path& dir, const SeedAggregate& aggregate, const 
          << (metric.unit_range ? "set yrange [0:1.05]\n" : "set yrange [0:*]\n") << "plot ";
       for (std::size_t i = 0; i < series.size(); ++i) {
         gp << (i ? ", \\\n     " : "") << GnuplotString(name + ".dat") << " index " << i
-           << " using 1:2:3:4 with yerrorlines lw 2 pt " << (5 + 2 * i) << " ps 1.3 title "
+           << " using 1:2:3:4 with yerrorlines lw 2 pt " << (5 + 2 * i) << " ps 1.3 lc " << (i + 1) << " title "
            << GnuplotString(series[i].title);
+      }
+      std::string data = LineData(series, column);
+      if (metric.companion) {
+        const std::size_t companion = MetricIndex(metric.companion);
+        data += LineData(series, companion);
+        for (std::size_t i = 0; i < series.size(); ++i) {
+          if (!SeriesHas(series[i], companion)) continue;
+          gp << ", \\\n     " << GnuplotString(name + ".dat") << " index " << (series.size() + i)
+             << " using 1:2 with linespoints lw 2 dt 2 pt " << (4 + 2 * i) << " ps 1.1 lc " << (i + 1) << " title "
+             << GnuplotString(series[i].title + " " + metric.companion_name);
+        }
       }
       gp << "\n";
       const std::string script = "cd " + GnuplotString(dir.string()) + "\n" + gp.str();
-      if (Draw(dir, name, LineData(series, MetricIndex(metric.column)), script, problems)) {
+      if (Draw(dir, name, data, script, problems)) {
         figures.push_back({name + ".png", title + " (" + SeedNote(aggregate, true, column) + ")"});
       }
     }

@@ -35,10 +35,14 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
      << "per-run counts, so pooled): no pass problem because an overtaker comes (yield), pass problem "
      << "infeasible, left without a plan by a limit, planned but not better than staying, applied; and "
      << "the sight distance at those decisions (m; mean over seeds of each run's 10th, 50th, 90th "
-     << "percentile; global mode: the road to its end).\n\n|";
+     << "percentile; global mode: the road to its end); where sampled (`sim.sight_needed_every`), the "
+     << "sight the pass needs (median, against one unseen vehicle at the speed limit, by bisection on "
+     << "the pass problem) and the share of sampled decisions that no sight would let pass (known traffic "
+     << "blocks it).\n\n|";
   for (const std::string& label : aggregate.labels) md << " " << label << " |";
-  md << " decisions/run | yield | infeasible | unsolved | not chosen | applied | sight p10 / p50 / p90 m |\n|";
-  for (std::size_t i = 0; i < aggregate.labels.size() + 7; ++i) md << "---|";
+  md << " decisions/run | yield | infeasible | unsolved | not chosen | applied | sight p10 / p50 / p90 m |"
+     << " needed p50 m | blocked |\n|";
+  for (std::size_t i = 0; i < aggregate.labels.size() + 9; ++i) md << "---|";
   md << "\n";
   for (const SeedGroup& g : aggregate.groups) {
     const double n = MeanOf(g, "pass_decisions");
@@ -49,7 +53,9 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
     for (const char* outcome : {"pass_yield", "pass_infeasible", "pass_unsolved", "pass_not_chosen", "pass_applied"})
       md << " " << Text("%.1f %%", 100 * MeanOf(g, outcome) / n) << " |";
     md << " " << Text("%.0f", MeanOf(g, "sight_p10_m")) << " / " << Text("%.0f", MeanOf(g, "sight_p50_m")) << " / "
-       << Text("%.0f", MeanOf(g, "sight_p90_m")) << " |\n";
+       << Text("%.0f", MeanOf(g, "sight_p90_m")) << " | " << Text("%.0f", MeanOf(g, "sight_needed_p50_m")) << " | ";
+    const double measured = MeanOf(g, "sight_needed_count") + MeanOf(g, "sight_needed_blocked");
+    md << Text("%.0f %%", measured > 0 ? 100 * MeanOf(g, "sight_needed_blocked") / measured : std::nan("")) << " |\n";
   }
   return md.str() + "\n";
 }

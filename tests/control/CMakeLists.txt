@@ -7,3 +7,5 @@ overtake_add_test(control_candidate_problems_test SOURCES candidate_problems_tes
 overtake_add_test(control_shared_plans_test SOURCES shared_plans_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
 overtake_add_test(control_coverage_test SOURCES coverage_test.cc
                   LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)
+overtake_add_test(control_needed_sight_test SOURCES needed_sight_test.cc
+                  LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)

@@ -1,0 +1,31 @@
+// The sight a pass needs ("Why no pass"): for a CAV in its own lane behind a slower leader, the
+// smallest oncoming sight S at which its pass problem (candidate_problems.h) is feasible when
+// the unknown part of the oncoming lane begins S ahead and whatever is there comes at
+// cav.unseen_speed (the complete-the-pass model: one unseen vehicle at the speed limit, no
+// slower-HDV stretch). The known vehicles, the wall at the road end and every other virtual
+// obstacle stay as the controller builds them. Feasibility is monotone in S (a farther unseen
+// vehicle only loosens (C4)), so S is found by bisection to `resolution` over [0, D], D the
+// distance to the road end, where the unseen vehicle is what may enter there.
+#pragma once
+
+#include <optional>
+
+#include "control/settings.h"
+#include "control/situation.h"
+#include "solvers/backend.h"
+
+namespace overtake::control {
+
+struct NeededSight {
+  double sight = 0.0;  // m; the smallest S found feasible (within `resolution` of the least)
+  int solves = 0;      // backend solves the bisection took
+};
+
+// nullopt when the situation has no pass problem (no slower leader, the ego yields, or it is
+// in the oncoming lane) or when the pass problem is infeasible or unsolved even at S = D
+// (known traffic blocks the pass; a backend that proves nothing counts as infeasible).
+std::optional<NeededSight> MeasureNeededSight(const Situation& situation, const ControlSettings& settings,
+                                              const CavSettings& cav, solvers::Backend& backend,
+                                              double resolution = 5.0);
+
+}  // namespace overtake::control
