@@ -38,6 +38,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
 add_subdirectory(cli)
+# `import overtake` (python/, the top floor with cli/): needs the experiments layer (a SUMO
+# build); never under sanitizers, whose runtime a plain python3 does not load first.
+option(OVERTAKE_PYTHON "Build the Python module (pybind11) and its pytest tests" ON)
+if(OVERTAKE_PYTHON AND TARGET overtake_experiments AND NOT OVERTAKE_SANITIZE)
+  add_subdirectory(python)
+elseif(OVERTAKE_PYTHON)
+  message(STATUS "overtake: no Python module in this build (needs SUMO and no OVERTAKE_SANITIZE)")
+endif()
 
 if(BUILD_TESTING)
   enable_testing()

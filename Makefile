@@ -11,7 +11,7 @@ FUZZ_SECONDS ?= 60
 SANITIZE_FLAGS := -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DCMAKE_CXX_COMPILER=clang++ \
                   -DOVERTAKE_SANITIZE=address,undefined -DBUILD_BENCHMARKS=OFF
 
-.PHONY: all deps configure build run test test-unit test-sanitize fuzz mutants bench reproduce clean
+.PHONY: all deps configure build python run test test-unit test-sanitize fuzz mutants bench reproduce clean
 
 all: build
 
@@ -24,11 +24,15 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# `import overtake` only (also part of `build`): PYTHONPATH=$(BUILD_DIR)/python (README, "From Python").
+python: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target python
+
 # The main job: a short demo experiment that prints a table and writes figures.
 run: build
 	@bash scripts/demo.sh $(BUILD_DIR)
 
-# Every test: unit, cross-checks and the short SUMO integration runs.
+# Every test: unit, cross-checks, the short SUMO integration runs and the Python module's pytest suites.
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 

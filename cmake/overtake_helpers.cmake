@@ -13,6 +13,9 @@ function(overtake_add_library name alias)
   add_library(${alias} ALIAS ${name})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Position-independent, so that the Python module (a shared object, python/) can link them.
+  # In the executables, x86-64 linkers relax the GOT loads of their own symbols to direct ones.
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   overtake_target_defaults(${name})
 endfunction()
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 build_dir=${1:-build}
 bin="$build_dir/bin"
-suites=" ${BENCH_SUITES:-backends qp startup sparse rounding scaling} "
+suites=" ${BENCH_SUITES:-backends qp startup sparse rounding scaling python} "
 want() { [[ "$suites" == *" $1 "* ]]; }
 mkdir -p out/bench
 {
@@ -54,6 +54,12 @@ if want scaling && [ -x "$bin/scaling_benchmark" ]; then
   sed -n '/^== /,$p' out/bench/scaling/benchmark.txt
   python3 benchmarks/scaling/plot_scaling.py out/bench/scaling | xargs -I{} cp {} docs/figures/benchmarks/
   echo "(scaling part: $((SECONDS - start)) s)"
+fi
+if want python && [ -d "$build_dir/python/overtake" ]; then
+  # Two Python threads solving at once against one (overtake.solve releases the GIL).
+  echo "== Python: two threads solving at once =="
+  python=$(sed -n 's/^PYTHON = "\(.*\)"$/\1/p' "$build_dir/python/overtake/_build.py")
+  PYTHONPATH="$build_dir/python" "$python" benchmarks/python/gil_release.py | tee out/bench/python_gil.txt
 fi
 echo "load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" >> out/bench/machine.txt
 python3 scripts/bench_report.py out/bench docs/benchmarks.md

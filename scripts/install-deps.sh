@@ -24,6 +24,9 @@ packages=(
   xvfb                   # a virtual X display for the --gui test (xvfb-run)
   imagemagick            # reads the --gui test's screenshots (identify, convert)
   python3                # make run / make bench summaries (tables from JSON and CSV)
+  python3-dev pybind11-dev   # the Python module `import overtake` (python/): headers and pybind11
+  python3-numpy python3-pandas  # its arrays and DataFrames (Solution.u, load_run, load_sweep)
+  python3-pytest         # its tests (tests/python, run by make test)
   parallel               # GNU parallel: `overtake sweep --executor parallel`, here or over ssh
   slurm-wlm munge        # Slurm (sbatch) and its authentication: `--executor slurm --submit`, the slurm test
 )

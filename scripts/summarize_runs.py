@@ -36,6 +36,8 @@ set terminal pngcairo size 900,500 noenhanced
 set output "{figure}"
 set style data histogram; set style histogram cluster gap 1; set style fill solid 0.8
 set ylabel "per CAV / ratio"; set yrange [0:*]; set key top left
+# Run names are long (sim-cooperative-paper): slanted, each ends under its own cluster.
+set xtics rotate by 30 right nomirror; set bmargin 8
 plot "{data}" using 2:xtic(1) title "attempts per CAV", "" using 3 title "success ratio"
 """, text=True, check=True)
         os.remove(data)
