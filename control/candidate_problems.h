@@ -45,6 +45,7 @@ inline constexpr const char* kPassWallId = "ahead_of_leader";
 inline constexpr const char* kUnseenId = "unseen_oncoming";
 inline constexpr const char* kPullOutCapId = "pull_out_speed_cap";
 inline constexpr const char* kUnknownOwnLaneId = "own_lane_unknown";
+inline constexpr const char* kSightSeekingCapId = "sight_seeking_cap";
 
 struct OwnLaneProblems {
   formulation::Instance stay;

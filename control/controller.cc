@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "control/candidate_problems.h"
+#include "control/needed_sight.h"
+#include "control/virtual_obstacles.h"
 #include "formulation/feasibility.h"
 
 namespace overtake::control {
@@ -198,6 +200,14 @@ bool BehindSlowerLeader(const Situation& s) {
   return leader && leader->track.state.speed < s.instance.limits.v_max - 1.0;
 }
 
+double SightSeekingCap(const Situation& s, const ControlSettings& settings) {
+  const Selected* leader = OwnLaneLeader(s);
+  const double floor = std::max(0.0, s.ego.speed - settings.stay_decel * settings.period / 2);
+  if (!leader) return std::max(floor, s.instance.limits.v_max);
+  const double cap = leader->track.state.speed + settings.seek_sight_gain * (leader->z - s.full_view_gap);
+  return std::max(floor, cap);
+}
+
 namespace {
 
 // The pass outcome of an own-lane decision (PassOutcome), from its problems and their solves.
@@ -226,17 +236,27 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   std::optional<OwnLaneProblems> own;
   std::optional<formulation::Instance> committed_problem;
   std::optional<solvers::Solution> pass_solution;  // the pass problem's solve, kept for the outcome
+  bool seeks_sight = false;
   if (s.instance.ego.lane == formulation::kOwnLane) {
     own = OwnLaneProblemsOf(s, settings_, cav_);
+    std::optional<solvers::Solution> pass;
+    if (own->pass) pass = solve("pass", *own->pass);
+    // Sight-seeking: a pass that only the sight stops (infeasible now, feasible with the whole
+    // road seen) makes the stay problem open the gap to where the own sensor sees farthest.
+    if (settings_.seek_sight && pass && pass->status == solvers::Status::kInfeasible &&
+        s.oncoming_sight < RoadAhead(s)) {
+      const std::optional<formulation::Instance> seeing = PassProblemWithSight(s, RoadAhead(s), settings_, cav_);
+      seeks_sight = seeing && Planned(solve("pass_seeing", *seeing));
+      if (seeks_sight) CapFirstSpeed(own->stay, SightSeekingCap(s, settings_), kSightSeekingCapId);
+    }
     problems.emplace_back(PlanKind::kStay, &own->stay);
     solvers::Solution stay = solve("stay", own->stay);
-    if (own->pass) {
+    if (pass) {
       problems.emplace_back(PlanKind::kPass, &*own->pass);
-      solvers::Solution pass = solve("pass", *own->pass);
-      if (Planned(pass) && (!Planned(stay) || pass.objective < stay.objective - settings_.pass_gain))
-        chosen = std::move(pass), kind = PlanKind::kPass;
+      if (Planned(*pass) && (!Planned(stay) || pass->objective < stay.objective - settings_.pass_gain))
+        chosen = std::move(*pass), kind = PlanKind::kPass;
       else
-        pass_solution = std::move(pass);
+        pass_solution = std::move(*pass);
     }
     if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
   } else {
@@ -252,6 +272,7 @@ Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
   }
   problems.emplace_back(PlanKind::kPaper, &s.instance);
   Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, problems, s.instance, std::move(paper));
+  d.seeks_sight = seeks_sight;
   d.candidate_solve_ms = std::move(times);
   d.candidate_cpu_ms = std::move(cpu_times);
   if (!own) d.pass = PassOutcome::kInOncomingLane;

@@ -49,11 +49,17 @@ struct Decision {
   std::vector<double> candidate_cpu_ms;  // their CPU times (Solution::cpu_time_ms), same order
   ShieldOutcome shield;         // what the safety shield changed (safe profile)
   PassOutcome pass = PassOutcome::kNone;  // safe profile: what happened to the pass
+  bool seeks_sight = false;               // control.seek_sight: the stay problem had the sight-seeking cap
 };
 
 // Whether `situation` has a same-direction own-lane leader slower than v̄ - 1 m/s (one that holds
 // the ego below the limit: the decisions at which a pass is the question).
 bool BehindSlowerLeader(const Situation& situation);
+
+// control.seek_sight: the cap on u(1) that moves the front-to-front gap z to the leader towards
+// z* = situation.full_view_gap: v_leader + gain (z - z*), but never below v0 - stay_decel Ts / 2
+// (half the stay-and-brake plan's first step, so the stay problem keeps that plan feasible).
+double SightSeekingCap(const Situation& situation, const ControlSettings& settings);
 
 // When a solve returns no plan, the fallback runs in three stages:
 //  0. (control.fallback_previous_plan) the CAV's previous plan shifted by one period

@@ -21,6 +21,14 @@ struct NeededSight {
   int solves = 0;      // backend solves the bisection took
 };
 
+// The pass problem of `situation` (candidate_problems.h) with the unknown part of the oncoming
+// lane `sight` m ahead and one unseen vehicle there at cav.unseen_speed; nullopt when it has none.
+std::optional<formulation::Instance> PassProblemWithSight(Situation situation, double sight,
+                                                          const ControlSettings& settings, const CavSettings& cav);
+
+// The distance from the ego to the road end in its direction, m.
+double RoadAhead(const Situation& situation);
+
 // nullopt when the situation has no pass problem (no slower leader, the ego yields, or it is
 // in the oncoming lane) or when the pass problem is infeasible or unsolved even at S = D
 // (known traffic blocks the pass; a backend that proves nothing counts as infeasible).

@@ -44,6 +44,7 @@ bool ControlSettings::IsValid(std::string* why) const {
       selection.oncoming_followers < 0)
     return Fail(why, "control.selection: every count must be >= 0");
   if (!(pass_gain >= 0)) return Fail(why, "control.pass_gain: must be >= 0");
+  if (!(seek_sight_gain > 0)) return Fail(why, "control.seek_sight_gain: must be > 0 (1/s)");
   if (!(head_on_time >= 0)) return Fail(why, "control.head_on_time: must be >= 0");
   if (!(pass_oncoming_accel >= 0)) return Fail(why, "control.pass_oncoming_accel: must be >= 0");
   if (!(emergency_head_on_s >= 0)) return Fail(why, "control.emergency_head_on_s: must be >= 0");

@@ -91,6 +91,12 @@ struct ControlSettings {
   double head_on_time = 1.0;         // extra time-to-collision kept to oncoming vehicles in the oncoming lane, s
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   bool pull_out_cap = true;          // the pass plan keeps the shield's pull-out stopping distance at u(1)
+  // Sight-seeking: behind a slower leader, while the pass is infeasible with the sight the CAV
+  // has but feasible with the whole road seen, u(1) <= v_leader + seek_sight_gain (z - z*), so
+  // that the front-to-front gap z tends to z*, where the CAV's own sensor sees the other lane to
+  // its range (Situation::full_view_gap).
+  bool seek_sight = false;
+  double seek_sight_gain = 0.2;      // 1/s
   double emergency_head_on_s = 2.0;  // shield: head-on time below which a return takes any free gap, s
   SafetyModel safety;                // shield: braking of the CAV and of others, human followers
   // Vehicles handed to the MI-MPC per lane (paper: 3 + 1 own lane, 2 + 1 oncoming). The safe

@@ -21,6 +21,9 @@ struct Situation {
   double oncoming_sight = std::numeric_limits<double>::infinity();
   // How far ahead it is known to be free of unseen vehicles faster than cav.unseen_hdv_speed (CAVs), m.
   double fast_sight = std::numeric_limits<double>::infinity();
+  // The front-to-front distance to the own-lane leader at which the ego's own sensor sees the
+  // other lane to its range: L_v = z L_w / L_c = L_s at z = L_s L_c / L_w (sensing.h), m.
+  double full_view_gap = 0.0;
   // How far ahead its own lane is known (cav.known_return_gap), m.
   double own_lane_sight = std::numeric_limits<double>::infinity();
   // v2v.share_plans: the plans received (shifted to now) and the right-of-way claim of the

@@ -129,6 +129,7 @@ control::Situation ClosedLoop::Predict(const control::VehicleState& cav, double 
   s.oncoming_sight = known.oncoming_sight;
   s.fast_sight = known.fast_sight;
   s.own_lane_sight = known.own_lane_sight;
+  s.full_view_gap = settings_.cav.sensor_range * settings_.cav.half_width / settings_.road.lane_width;
   s.selected = control::SelectVehicles(s.frame, s.frame.S(cav.x), known.tracks, settings_.control.selection);
   control::MarkPlanned(s.selected, known.plans, s.frame, settings_.control.horizon, settings_.control.period);
   s.plans = std::move(known.plans);

@@ -58,6 +58,7 @@ void Metrics::OnDecision(const std::string& backend, const control::Decision& d,
   ++plan_kinds_[d.plan];
   speed_caps_ += d.shield.speed_capped;
   changes_vetoed_ += d.shield.change_vetoed;
+  if (measured) sight_seeking_ += d.seeks_sight;
   if (d.fallback != control::FallbackKind::kNone) {
     ++fallbacks_;
     if (measured) ++fallbacks_measured_;
@@ -175,6 +176,7 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
                                            {"mean", need.mean}, {"p10", need.p10}, {"p50", need.p50},
                                            {"p90", need.p90}};
     }
+    j["decisions_seeking_sight"] = sight_seeking_;  // control.seek_sight, measured window
     j["shield_speed_caps"] = speed_caps_;
     j["shield_changes_vetoed"] = changes_vetoed_;
   }

@@ -64,6 +64,7 @@ class Metrics {
   std::map<control::FallbackKind, int> fallback_kinds_;
   std::map<control::PlanKind, long> plan_kinds_;
   long speed_caps_ = 0, changes_vetoed_ = 0;
+  long sight_seeking_ = 0;  // measured decisions with the sight-seeking cap (control.seek_sight)
   long cav_predictions_by_plan_ = 0, cav_predictions_by_regression_ = 0;  // measured window
   std::map<control::PassOutcome, long> pass_outcomes_;  // measured window
   std::vector<double> sight_behind_leader_;          // m, decisions behind a slower leader, measured window

@@ -125,6 +125,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
   k.pull_out_cap = c.Boolean("control.pull_out_cap", k.pull_out_cap);
+  k.seek_sight = c.Boolean("control.seek_sight", k.seek_sight);
+  k.seek_sight_gain = c.Number("control.seek_sight_gain", k.seek_sight_gain);
   control::SelectionLimits& sel = k.selection;
   const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;
   sel.own_leaders = c.Integer("control.selection.own_leaders", sel.own_leaders);

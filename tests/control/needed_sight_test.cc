@@ -7,6 +7,7 @@
 #include <string>
 
 #include "control/candidate_problems.h"
+#include "control/controller.h"
 #include "control/needed_sight.h"
 #include "solvers/registry.h"
 #include "tests/control/scene_builders.h"
@@ -16,19 +17,20 @@ namespace {
 
 constexpr double kRoad = 2000.0;
 
-// The ego at x = 100, 15 m/s, 25 m behind a leader at 8 m/s; the oncoming lane empty.
-Situation BehindSlowLeader(double leader_speed = 8.0) {
+// The ego at x = 100 and `ego_speed`, its front z m (front to front) behind a leader at
+// `leader_speed`; the oncoming lane empty.
+Situation BehindSlowLeader(double leader_speed = 8.0, double ego_speed = 15.0, double z = 25.0) {
   Situation s;
-  s.ego = testing::Veh("ego", kForward, 100, 15, false, true);
+  s.ego = testing::Veh("ego", kForward, 100, ego_speed, false, true);
   s.frame = Frame{kForward, kRoad};
-  const VehicleState lead = testing::Veh("lead", kForward, 125, leader_speed);
-  s.selected = {Selected{testing::TrackOf(lead, 0), formulation::kOwnLane, 125, 25}};
+  const VehicleState lead = testing::Veh("lead", kForward, 100 + z, leader_speed);
+  s.selected = {Selected{testing::TrackOf(lead, 0), formulation::kOwnLane, 100 + z, z}};
   s.instance.horizon = 20;
-  s.instance.ego = {100, 15, formulation::kOwnLane, 5};
+  s.instance.ego = {100, ego_speed, formulation::kOwnLane, 5};
   formulation::Vehicle v;
   v.id = "lead";
   v.lane = formulation::kOwnLane;
-  for (int j = 0; j <= 20; ++j) v.s.push_back(125 + leader_speed * 0.5 * j), v.v.push_back(leader_speed);
+  for (int j = 0; j <= 20; ++j) v.s.push_back(100 + z + leader_speed * 0.5 * j), v.v.push_back(leader_speed);
   s.instance.vehicles = {v};
   return s;
 }
@@ -95,6 +97,52 @@ TEST(NeededSight, NoneWithoutASlowerLeaderOrWhenKnownTrafficBlocksThePass) {
   Situation out = BehindSlowLeader();
   out.instance.ego.lane = formulation::kOncomingLane;
   EXPECT_FALSE(MeasureNeededSight(out, ControlSettings{}, CavSettings{}, *bnb));
+}
+
+// Sight-seeking (control.seek_sight): u(1) <= v_leader + k (z - z*), floored at v0 - b_stay Ts / 2.
+// Leader 8 m/s, z* = 42.19 m (150 x 0.9 / 3.2), k = 0.2 /s, Ts = 0.5, b_stay = 4.5.
+TEST(SightSeeking, CapByHand) {
+  ControlSettings settings;
+  Situation s = BehindSlowLeader(8, 8, 40);
+  s.full_view_gap = 150 * 0.9 / 3.2;
+  EXPECT_NEAR(SightSeekingCap(s, settings), 8 + 0.2 * (40 - 150 * 0.9 / 3.2), 1e-9);  // 7.56
+  s = BehindSlowLeader(8, 8, 25);
+  s.full_view_gap = 150 * 0.9 / 3.2;
+  EXPECT_DOUBLE_EQ(SightSeekingCap(s, settings), 8 - 4.5 * 0.5 / 2);  // the floor, 6.875
+  s = BehindSlowLeader(8, 8, 60);
+  s.full_view_gap = 150 * 0.9 / 3.2;
+  EXPECT_NEAR(SightSeekingCap(s, settings), 8 + 0.2 * (60 - 150 * 0.9 / 3.2), 1e-9);  // closes in: 11.56
+}
+
+// The controller seeks sight only where the sight alone stops the pass, and then keeps u(1)
+// under the cap; off, blocked, or with the pass feasible, it does not.
+TEST(SightSeeking, OnlyWhereTheSightAloneStopsThePass) {
+  ControlSettings settings;
+  settings.profile = Profile::kSafe;
+  settings.seek_sight = true;
+  auto decide = [&](Situation s, const ControlSettings& k) {
+    s.full_view_gap = 150 * 0.9 / 3.2;
+    Controller controller(solvers::Create("bnb"), k);
+    return std::pair{controller.Decide("ego", s), SightSeekingCap(s, k)};
+  };
+  Situation blind = BehindSlowLeader(8, 8, 35);
+  blind.oncoming_sight = blind.fast_sight = 40;
+  const auto [seeking, cap] = decide(blind, settings);
+  EXPECT_TRUE(seeking.seeks_sight);
+  EXPECT_EQ(seeking.pass, PassOutcome::kInfeasible);
+  EXPECT_LE(seeking.target_speed, cap + 1e-6);
+  ControlSettings off = settings;
+  off.seek_sight = false;
+  const auto [plain, unused] = decide(blind, off);
+  EXPECT_FALSE(plain.seeks_sight);
+  EXPECT_GT(plain.target_speed, cap + 0.1);  // without the cap it closes in on the leader
+  Situation seeing = BehindSlowLeader(8, 8, 35);
+  seeing.oncoming_sight = seeing.fast_sight = 1500;  // the pass is feasible: nothing to seek
+  EXPECT_FALSE(decide(seeing, settings).first.seeks_sight);
+  Situation blocked = BehindSlowLeader(8, 8, 35);
+  AddQueue(blocked, 60);
+  blocked.oncoming_sight = blocked.fast_sight = 40;  // no sight would let it pass
+  EXPECT_FALSE(decide(blocked, settings).first.seeks_sight);
 }
 
 }  // namespace
