@@ -1,7 +1,12 @@
-# Warnings and language level for every project target.
+# Warnings and language level for every project target. OVERTAKE_WERROR=ON (CI, .ci/run) makes
+# every warning an error, so that the build stays warning-free.
+option(OVERTAKE_WERROR "Treat compiler warnings as errors" OFF)
 function(overtake_target_defaults target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(OVERTAKE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   # Release keeps assertions: the toolkit's invariants are checked in every build.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-UNDEBUG>)
 endfunction()

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks the include direction of the floors (README, "Layout").
 
-Floors, lowest first: formulation, config, io; solvers; control; sim; experiments; cli.
+Floors, lowest first: formulation, config, io; solvers; control; sim; experiments; cli and python
+(the Python module's bindings), which never include each other.
 Within the first floor io comes first (it includes nothing of the project; config writes its
 numbers with io). A file may include its own folder and folders of lower floors, never a
 higher floor or another folder of its own floor; control/ includes neither config/ nor libsumo, and only
@@ -13,7 +14,7 @@ import pathlib
 import re
 import sys
 
-FLOORS = {"io": 0, "formulation": 1, "config": 1, "solvers": 2, "control": 3, "sim": 4, "experiments": 5, "cli": 6}
+FLOORS = {"io": 0, "formulation": 1, "config": 1, "solvers": 2, "control": 3, "sim": 4, "experiments": 5, "cli": 6, "python": 6}
 FORBIDDEN = {("control", "config")}  # beyond the floor order: control takes plain settings structs
 SUMO_FREE = ("fuzz",)  # outside the floors, may include any of them, but not libsumo
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')

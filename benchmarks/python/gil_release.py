@@ -5,7 +5,8 @@ threads solving a batch each at once, as the ratio of wall times
 
 r = 1 when the two solves run in parallel (GIL released, two idle cores), r = 2 when they run one
 after the other (GIL held). Each batch is every instance of data/instances solved by bnb, as
-often as `--repeat` says; each time is the median of `--rounds` rounds. Run by `make bench`
+often as `--repeat` says; each time is the median of `--rounds` rounds. The same harness on a
+pure-Python loop of about the same length, which holds the GIL, is the reference for r = 2. Run by `make bench`
 (BENCH_SUITES=python); prints the load average, since other work on the cores raises r.
 
     PYTHONPATH=build/python python3 benchmarks/python/gil_release.py [--repeat 5] [--rounds 5]
@@ -27,14 +28,28 @@ def batch(instances, repeat):
             backend.solve(inst)
 
 
-def timed(threads, instances, repeat):
-    workers = [threading.Thread(target=batch, args=(instances, repeat)) for _ in range(threads)]
-    start = time.perf_counter()
+def python_batch(iterations):
+    """CPU work that holds the GIL throughout."""
+    total = 0
+    for i in range(iterations):
+        total += i * i
+    return total
+
+
+def timed(threads, work, *args):
+    """Wall time of `threads` threads each running work(*args)."""
+    return timed_cpu(threads, work, *args)[0]
+
+
+def timed_cpu(threads, work, *args):
+    """(wall time, the process's CPU time over it) of `threads` threads each running work(*args)."""
+    workers = [threading.Thread(target=work, args=args) for _ in range(threads)]
+    start, cpu = time.perf_counter(), time.process_time()
     for w in workers:
         w.start()
     for w in workers:
         w.join()
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def main():
@@ -44,18 +59,27 @@ def main():
     parser.add_argument("--rounds", type=int, default=5)
     args = parser.parse_args()
     instances = [overtake.Instance.from_file(p) for p in sorted(glob.glob(args.instances))]
-    timed(1, instances, 1)  # warm-up: page in the code, fill the caches
-    one, two = [], []
-    for _ in range(args.rounds):
-        one.append(timed(1, instances, args.repeat))
-        two.append(timed(2, instances, args.repeat))
-    t1, t2 = statistics.median(one), statistics.median(two)
-    print(f"{len(instances)} instances x {args.repeat} per batch, bnb, median of {args.rounds} rounds, "
+    timed(1, batch, instances, 1)  # warm-up: page in the code, fill the caches
+    # The reference loop's length: about one solve batch.
+    probe = 200_000
+    iterations = int(probe * timed(1, batch, instances, args.repeat) / timed(1, python_batch, probe))
+    rows = []
+    for name, work, work_args in (("overtake.solve (bnb)", batch, (instances, args.repeat)),
+                                  ("pure-Python loop", python_batch, (iterations,))):
+        one, two, overlap = [], [], []
+        for _ in range(args.rounds):
+            one.append(timed(1, work, *work_args))
+            wall, cpu = timed_cpu(2, work, *work_args)
+            two.append(wall)
+            overlap.append(cpu / wall)
+        rows.append((name, statistics.median(one), statistics.median(two), statistics.median(overlap)))
+    print(f"{len(instances)} instances x {args.repeat} per batch, median of {args.rounds} rounds, "
           f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
-    print(f"{'threads':>8}{'batches':>9}{'wall s':>10}")
-    print(f"{1:>8}{1:>9}{t1:>10.3f}")
-    print(f"{2:>8}{2:>9}{t2:>10.3f}")
-    print(f"ratio T2/T1 = {t2 / t1:.2f}  (1: solves in parallel, GIL released; 2: serialized)")
+    print(f"{'work':<22}{'T1 s (1 thread)':>17}{'T2 s (2 threads)':>18}{'T2/T1':>7}{'CPU/wall (2 threads)':>22}")
+    for name, t1, t2, parallel in rows:
+        print(f"{name:<22}{t1:>17.3f}{t2:>18.3f}{t2 / t1:>7.2f}{parallel:>22.2f}")
+    print("T2/T1 = 1 and CPU/wall = 2: the two threads ran in parallel (GIL released); T2/T1 = 2 and "
+          "CPU/wall = 1: one after the other (GIL held). Other work on the cores raises T2/T1 and lowers CPU/wall.")
 
 
 if __name__ == "__main__":

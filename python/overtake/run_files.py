@@ -1,12 +1,13 @@
 """load_run(dir): one `overtake simulate` run folder as Python objects: metrics.json and
 timing.json as dicts, config.toml as a dict, and events.csv, solves.csv and trajectories.csv as
 pandas DataFrames with the column types of run_columns.py."""
+from __future__ import annotations  # pandas types in annotations, imported on use
+
 import dataclasses
 import json
 import os
 import tomllib
 
-import pandas
 
 from .errors import NotARunError
 from .run_columns import BOOL, COLUMNS, INT
@@ -32,6 +33,7 @@ class Run:
 def read_table(path, name):
     """One CSV of a run folder with its column types; a cell that does not fit its column's type
     raises NotARunError naming the file and the column."""
+    import pandas  # here, not at the top: it takes most of a second, and solving needs none of it
     file = os.path.join(path, name)
     if not os.path.isfile(file):
         raise NotARunError(f"{file}: missing; expected the {name} that overtake simulate writes")

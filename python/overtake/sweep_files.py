@@ -2,11 +2,12 @@
 with results) and the aggregate over seeds (mean, 95% interval, min, max per metric) come from the
 C++ code of `overtake report` (experiments/report), so they equal summary.csv and
 report/aggregate.csv to their printed digits."""
+from __future__ import annotations  # pandas types in annotations, imported on use
+
 import dataclasses
 import json
 import os
 
-import pandas
 
 from . import _overtake
 from .errors import SweepError
@@ -33,6 +34,7 @@ class Sweep:
 
 def grid_column(texts, axis_values):
     """A grid label's column: numbers and booleans as such, strings as a categorical in grid order."""
+    import pandas  # on use, as in run_files.read_table
     values = [from_toml_value(t) for t in texts]
     order = [from_toml_value(t) for t in axis_values]
     if all(isinstance(v, str) for v in order):
@@ -41,6 +43,7 @@ def grid_column(texts, axis_values):
 
 
 def frame(columns, grid_values):
+    import pandas
     data = {}
     for name, values in columns.items():
         data[name] = grid_column(values, grid_values[name]) if name in grid_values else values
