@@ -84,8 +84,12 @@ class PyBackend {
   solvers::Solution Solve(const formulation::Instance& instance, const py::object& warm_start) {
     std::optional<formulation::Plan> hint;
     if (!warm_start.is_none()) {
-      auto [u, lanes] = warm_start.cast<std::pair<std::vector<double>, std::vector<int>>>();
-      hint = formulation::Plan{std::move(u), std::move(lanes)};
+      try {
+        auto [u, lanes] = warm_start.cast<std::pair<std::vector<double>, std::vector<int>>>();
+        hint = formulation::Plan{std::move(u), std::move(lanes)};
+      } catch (const py::cast_error&) {
+        throw py::type_error("warm_start: expected (u, lanes): a sequence of numbers and one of integers");
+      }
     }
     solvers::SolveOptions options;
     if (hint) options.warm_start = &*hint;

@@ -20,13 +20,17 @@ inline std::vector<std::filesystem::path> JsonFiles(const std::filesystem::path&
 
 // The q-quantile of v (0 <= q <= 1) by linear interpolation between order statistics:
 // x(lo) + (pos - lo) (x(lo+1) - x(lo)) with pos = q (n - 1), lo = floor(pos); 0 when empty.
+// x(lo) by std::nth_element, x(lo+1) as the least value after it (a full sort here made GCC 12
+// report a false -Wfree-nonheap-object once inlined into a caller).
 inline double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
   const double pos = q * (v.size() - 1);
   const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+  std::nth_element(v.begin(), v.begin() + lo, v.end());
+  const double x_lo = v[lo];
+  if (lo + 1 >= v.size()) return x_lo;
+  const double x_hi = *std::min_element(v.begin() + lo + 1, v.end());
+  return x_lo + (pos - lo) * (x_hi - x_lo);
 }
 
 // "a,b,,c" -> {"a", "b", "c"}.

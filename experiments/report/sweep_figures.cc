@@ -247,7 +247,12 @@ void DrawSolveTimeFigure(const fs::path& dir, const SeedAggregate& aggregate, co
     xtics << "set xtics rotate by -30 (";
     for (std::size_t i = 0; i < aggregate.groups.size(); ++i) {
       std::string label;
-      for (const Assignment& a : aggregate.groups[i].values) label += (label.empty() ? "" : ",") + DisplayText(a.value);
+      // Two appends, not `"," + text`: GCC 12 warns (-Wrestrict, a false positive) on operator+
+      // of a literal and a temporary string here.
+      for (const Assignment& a : aggregate.groups[i].values) {
+        if (!label.empty()) label += ',';
+        label += DisplayText(a.value);
+      }
       all.points.emplace_back(static_cast<double>(i), &aggregate.groups[i]);
       xtics << (i ? ", " : "") << GnuplotString(label.empty() ? "run" : label) << " " << i;
     }

@@ -1,5 +1,6 @@
 # The Python module's pytest suites (tests/python/test_*.py), one CTest test per file, run by the
-# interpreter the module was built for with PYTHONPATH=build/python (python/CMakeLists.txt).
+# interpreter the module was built for with PYTHONPATH=build/python (python/CMakeLists.txt), each
+# with its own pytest folder (runs, sweeps, figures): build/tests/python/<test>.tmp.
 # Label `python` on all; `sumo` as well on the ones that run simulations. None is `unit`: the
 # sanitizer build (make test-sanitize runs ctest -L unit) has no Python module.
 if(NOT TARGET overtake_python)
@@ -10,7 +11,8 @@ endif()
 function(overtake_add_pytest name file)
   cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS" ${ARGN})
   add_test(NAME ${name}
-           COMMAND ${OVERTAKE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+           COMMAND ${OVERTAKE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/${name}.tmp ${CMAKE_CURRENT_SOURCE_DIR}/${file}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES LABELS "python;${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "PYTHONPATH=${OVERTAKE_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OVERTAKE_BINARY=$<TARGET_FILE:overtake>")

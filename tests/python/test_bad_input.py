@@ -104,6 +104,8 @@ def test_unknown_backend_and_bad_settings_raise_the_cli_message():
         assert str(error.value) == first_stderr_line(done), args
     with pytest.raises(overtake.SettingsError, match="solver.bnb.time_limit_ms: expected a number, an integer"):
         overtake.solve(inst, time_limit_ms=[1, 2])
+    with pytest.raises(TypeError, match=r"warm_start: expected \(u, lanes\)"):
+        overtake.solve(inst, warm_start=("fast", "left"))
 
 
 def test_check_and_objective_reject_wrong_lengths():

@@ -13,8 +13,11 @@ from conftest import INSTANCES, cli, cli_solve
 
 # (backend, settings): the exact backend, enum with its default and with fewer switches
 # (feasible plans, not exact below H switches), and one rounding backend.
-# The rounding backend takes ~50 ms an instance: every 4th instance.
-CASES = [("bnb", {}, 1), ("enum", {}, 1), ("enum", {"max_switches": 1}, 1), ("nlopt-round", {}, 4)]
+# The rounding backend takes ~50 ms an instance (every 4th instance here) and more on a loaded
+# machine, where its 500 ms default limit made the CLI's and the module's statuses differ
+# (time_limit against feasible): a limit no solve reaches, so that the two runs are the same.
+CASES = [("bnb", {}, 1), ("enum", {}, 1), ("enum", {"max_switches": 1}, 1),
+         ("nlopt-round", {"time_limit_ms": 60000}, 4)]
 
 
 @pytest.fixture(scope="module")
