@@ -19,6 +19,7 @@ COLUMNS = {
         "fallback_ms": FLOAT, "lane": INT, "target_lane": INT, "speed": FLOAT, "target_speed": FLOAT,
         "vehicles": INT, "plan": CATEGORY, "shield": CATEGORY, "period_ms": FLOAT,
         "period_cpu_ms": FLOAT, "sight_m": FLOAT, "pass": CATEGORY, "sight_needed_m": FLOAT,
+        "pass_blocked_by": CATEGORY,
     },
     "trajectories.csv": {
         "time_s": FLOAT, "vehicle": CATEGORY, "type": CATEGORY, "direction": CATEGORY,
