@@ -118,4 +118,25 @@ formulation::Instance CommittedProblem(const Situation& s, const ControlSettings
   return committed;
 }
 
+std::optional<formulation::Instance> NominalProblem(const Situation& s, const ControlSettings& settings,
+                                                    const CavSettings& cav) {
+  Situation probable = s;
+  probable.fast_sight = kUnlimitedSight;  // no unseen CAV: beyond the sight only HDVs, or nothing
+  if (!settings.contingency_unseen_hdv) probable.oncoming_sight = kUnlimitedSight;
+  CavSettings hdv = cav;
+  hdv.unseen_speed = cav.UnseenHdvSpeed();
+  if (s.instance.ego.lane == formulation::kOwnLane) return OwnLaneProblemsOf(probable, settings, hdv).pass;
+  return CommittedProblem(probable, settings, hdv);
+}
+
+formulation::Instance WorstCaseProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {
+  formulation::Instance worst = s.instance;
+  if (worst.ego.lane == formulation::kOwnLane) ShrinkOwnLaneMargins(worst, StayAndBrakePlan(worst, settings.stay_decel));
+  InflateOncoming(s, settings.pass_oncoming_accel, worst);
+  AddUnseenVehicle(s, cav, worst);
+  KeepHeadOnTime(settings.head_on_time, worst);
+  CloseOncomingLane(worst, worst.horizon, worst.horizon, kReturnWallId);
+  return worst;
+}
+
 }  // namespace overtake::control

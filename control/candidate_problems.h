@@ -63,6 +63,20 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSetti
 formulation::Instance CommittedProblem(const Situation& situation, const ControlSettings& settings,
                                        const CavSettings& cav);
 
+// control.pass_rule = contingency (docs/decisions/sim.md, "Contingency passes"):
+//   nominal: the pass problem (own lane) or the committed problem (oncoming lane) with the
+//     unseen oncoming vehicle an HDV at cav.unseen_hdv_speed beyond the sight: the completion a
+//     pass aims at, in the world as it probably is (nullopt in the own lane without a pass problem);
+//   worst case: back in the own lane by H, ahead of the leader or behind it (the committed
+//     problem, from either lane: the unseen vehicle of AddUnseenVehicle, the known oncoming
+//     vehicles closing in faster as in the pass problem, the head-on time; own-lane margins
+//     shrunk as in the stay problem when starting there): what a safe exit must be feasible for
+//     (contingency.h).
+std::optional<formulation::Instance> NominalProblem(const Situation& situation, const ControlSettings& settings,
+                                                    const CavSettings& cav);
+formulation::Instance WorstCaseProblem(const Situation& situation, const ControlSettings& settings,
+                                       const CavSettings& cav);
+
 // The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²);
 // not those predicted by their shared plan (their sender plans around the ego's plan).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);

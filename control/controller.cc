@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/candidate_problems.h"
+#include "control/contingency.h"
 #include "control/needed_sight.h"
 #include "control/virtual_obstacles.h"
 #include "formulation/feasibility.h"
@@ -66,7 +67,8 @@ double PeriodCpuMs(const Decision& d) { return PeriodSum(d, d.candidate_cpu_ms, 
 
 SharedPlan PlanToShare(const VehicleState& cav, const Decision& d, double dt, double time) {
   const formulation::Plan& plan = d.solution.plan;
-  if (d.plan == PlanKind::kNone || d.fallback != FallbackKind::kNone || d.shield.change_vetoed || plan.u.empty()) {
+  if (d.plan == PlanKind::kNone || d.fallback != FallbackKind::kNone || d.shield.change_vetoed || d.contingent ||
+      plan.u.empty()) {
     SharedPlan retraction;
     retraction.sender = cav.id;
     retraction.time = time;
@@ -208,76 +210,117 @@ double SightSeekingCap(const Situation& s, const ControlSettings& settings) {
   return std::max(floor, cap);
 }
 
-namespace {
 
-// The pass outcome of an own-lane decision (PassOutcome), from its problems and their solves.
-PassOutcome OwnLaneOutcome(const Situation& s, const OwnLaneProblems& own, const solvers::Solution* pass,
-                           PlanKind applied) {
-  if (!BehindSlowerLeader(s)) return PassOutcome::kNoSlowerLeader;
-  if (own.yielded || !pass) return PassOutcome::kYield;
-  if (applied == PlanKind::kPass) return PassOutcome::kApplied;
-  if (Planned(*pass)) return PassOutcome::kNotChosen;
-  return pass->status == solvers::Status::kInfeasible ? PassOutcome::kInfeasible : PassOutcome::kUnsolved;
-}
-
-}  // namespace
-
-Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
-  std::vector<double> times, cpu_times;
-  auto solve = [&](std::string_view problem, const formulation::Instance& instance) {
-    solvers::Solution solution = Solve(cav, problem, instance);
-    times.push_back(solution.solve_time_ms);
-    cpu_times.push_back(solution.cpu_time_ms);
-    return solution;
-  };
+// One period of the safe profile: the problems built (kept here, so that `problems` may point
+// at them for fallback stage 0), the chosen solution and what happened to the pass.
+struct Controller::SafePeriod {
+  std::optional<OwnLaneProblems> own;
+  std::optional<formulation::Instance> committed, nominal, exit;
+  Problems problems;
   std::optional<solvers::Solution> chosen;
   PlanKind kind = PlanKind::kNone;
-  Problems problems;  // the period's problems, for fallback stage 0
-  std::optional<OwnLaneProblems> own;
-  std::optional<formulation::Instance> committed_problem;
-  std::optional<solvers::Solution> pass_solution;  // the pass problem's solve, kept for the outcome
-  bool seeks_sight = false;
-  if (s.instance.ego.lane == formulation::kOwnLane) {
-    own = OwnLaneProblemsOf(s, settings_, cav_);
-    std::optional<solvers::Solution> pass;
-    if (own->pass) pass = solve("pass", *own->pass);
-    // Sight-seeking: a pass that only the sight stops (infeasible now, feasible with the whole
-    // road seen) makes the stay problem open the gap to where the own sensor sees farthest.
-    if (settings_.seek_sight && pass && pass->status == solvers::Status::kInfeasible &&
-        s.oncoming_sight < RoadAhead(s)) {
-      const std::optional<formulation::Instance> seeing = PassProblemWithSight(s, RoadAhead(s), settings_, cav_);
-      seeks_sight = seeing && Planned(solve("pass_seeing", *seeing));
-      if (seeks_sight) CapFirstSpeed(own->stay, SightSeekingCap(s, settings_), kSightSeekingCapId);
-    }
-    problems.emplace_back(PlanKind::kStay, &own->stay);
-    solvers::Solution stay = solve("stay", own->stay);
-    if (pass) {
-      problems.emplace_back(PlanKind::kPass, &*own->pass);
-      if (Planned(*pass) && (!Planned(stay) || pass->objective < stay.objective - settings_.pass_gain))
-        chosen = std::move(*pass), kind = PlanKind::kPass;
-      else
-        pass_solution = std::move(*pass);
-    }
-    if (!chosen && Planned(stay)) chosen = std::move(stay), kind = PlanKind::kStay;
-  } else {
-    committed_problem = CommittedProblem(s, settings_, cav_);
-    problems.emplace_back(PlanKind::kCommitted, &*committed_problem);
-    solvers::Solution committed = solve("committed", *committed_problem);
-    if (Planned(committed)) chosen = std::move(committed), kind = PlanKind::kCommitted;
+  PassOutcome pass = PassOutcome::kInOncomingLane;
+  bool seeks_sight = false, contingent = false;
+  std::vector<double> times, cpu_times;
+};
+
+solvers::Solution Controller::SolveIn(SafePeriod& p, const std::string& cav, std::string_view problem,
+                                      const formulation::Instance& instance) {
+  solvers::Solution solution = Solve(cav, problem, instance);
+  p.times.push_back(solution.solve_time_ms);
+  p.cpu_times.push_back(solution.cpu_time_ms);
+  return solution;
+}
+
+bool Controller::TryExit(SafePeriod& p, const std::string& cav, const Situation& s, const solvers::Solution& nominal) {
+  p.exit = WorstCaseProblem(s, settings_, cav_);
+  const formulation::Plan& n = nominal.plan;
+  const solvers::Solution exit = SolveIn(p, cav, "exit", AfterFirstStep(*p.exit, n.u.front(), n.lane.front()));
+  std::optional<formulation::Plan> plan = ExitPlan(*p.exit, n, exit);
+  if (!plan) return false;
+  // The nominal plan's solve, carrying the exit plan: its first step is applied, and the exit
+  // plan is what the next period's fallback stage 0 shifts (a safe continuation).
+  solvers::Solution chosen = nominal;
+  chosen.plan = std::move(*plan);
+  p.chosen = std::move(chosen);
+  p.contingent = true;
+  return true;
+}
+
+void Controller::DecideOwnLane(SafePeriod& p, const std::string& cav, const Situation& s) {
+  const bool contingency = settings_.pass_rule == PassRule::kContingency;
+  p.own = OwnLaneProblemsOf(s, settings_, cav_);
+  OwnLaneProblems& own = *p.own;
+  std::optional<solvers::Solution> pass;
+  if (own.pass && contingency) {
+    p.nominal = NominalProblem(s, settings_, cav_);
+    pass = SolveIn(p, cav, "pass_nominal", *p.nominal);
+  } else if (own.pass) {
+    pass = SolveIn(p, cav, "pass", *own.pass);
   }
+  // Sight-seeking: a pass that only the sight stops (infeasible now, feasible with the whole
+  // road seen) makes the stay problem open the gap to where the own sensor sees farthest.
+  if (settings_.seek_sight && !contingency && pass && pass->status == solvers::Status::kInfeasible &&
+      s.oncoming_sight < RoadAhead(s)) {
+    const std::optional<formulation::Instance> seeing = PassProblemWithSight(s, RoadAhead(s), settings_, cav_);
+    p.seeks_sight = seeing && Planned(SolveIn(p, cav, "pass_seeing", *seeing));
+    if (p.seeks_sight) CapFirstSpeed(own.stay, SightSeekingCap(s, settings_), kSightSeekingCapId);
+  }
+  p.problems.emplace_back(PlanKind::kStay, &own.stay);
+  solvers::Solution stay = SolveIn(p, cav, "stay", own.stay);
+  if (!BehindSlowerLeader(s)) p.pass = PassOutcome::kNoSlowerLeader;
+  else if (!pass) p.pass = PassOutcome::kYield;
+  else if (!Planned(*pass))
+    p.pass = pass->status == solvers::Status::kInfeasible ? PassOutcome::kInfeasible : PassOutcome::kUnsolved;
+  else p.pass = PassOutcome::kNotChosen;
+  const bool better = pass && Planned(*pass) && (!Planned(stay) || pass->objective < stay.objective - settings_.pass_gain);
+  if (better && !contingency) {
+    p.problems.emplace_back(PlanKind::kPass, &*own.pass);
+    p.chosen = std::move(*pass);
+  }
+  // Contingency: the nominal pass is taken through the exit plan that shares its first step.
+  if (better && contingency && !TryExit(p, cav, s, *pass)) p.pass = PassOutcome::kNoExit;
+  if (p.exit) p.problems.emplace_back(PlanKind::kPass, &*p.exit);
+  if (p.chosen) {
+    p.kind = PlanKind::kPass;
+    if (p.pass != PassOutcome::kNoSlowerLeader) p.pass = PassOutcome::kApplied;
+  } else if (Planned(stay)) {
+    p.chosen = std::move(stay), p.kind = PlanKind::kStay;
+  }
+}
+
+void Controller::DecideOncomingLane(SafePeriod& p, const std::string& cav, const Situation& s) {
+  p.committed = CommittedProblem(s, settings_, cav_);
+  p.problems.emplace_back(PlanKind::kCommitted, &*p.committed);
+  // Contingency: go on as the nominal plan does while its first step leaves a safe exit.
+  if (settings_.pass_rule == PassRule::kContingency) {
+    p.nominal = NominalProblem(s, settings_, cav_);
+    const solvers::Solution nominal = SolveIn(p, cav, "committed_nominal", *p.nominal);
+    if (Planned(nominal) && nominal.plan.lane.front() == formulation::kOncomingLane && TryExit(p, cav, s, nominal)) {
+      p.kind = PlanKind::kCommitted;
+      return;
+    }
+  }
+  solvers::Solution committed = SolveIn(p, cav, "committed", *p.committed);
+  if (Planned(committed)) p.chosen = std::move(committed), p.kind = PlanKind::kCommitted;
+}
+
+Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {
+  SafePeriod p;
+  if (s.instance.ego.lane == formulation::kOwnLane) DecideOwnLane(p, cav, s);
+  else DecideOncomingLane(p, cav, s);
   solvers::Solution paper;
-  if (!chosen) {
-    paper = solve("paper", s.instance);
-    if (Planned(paper)) chosen = std::move(paper), kind = PlanKind::kPaper;
+  if (!p.chosen) {
+    paper = SolveIn(p, cav, "paper", s.instance);
+    if (Planned(paper)) p.chosen = std::move(paper), p.kind = PlanKind::kPaper;
   }
-  problems.emplace_back(PlanKind::kPaper, &s.instance);
-  Decision d = chosen ? Apply(cav, std::move(*chosen), kind) : Fallback(cav, problems, s.instance, std::move(paper));
-  d.seeks_sight = seeks_sight;
-  d.candidate_solve_ms = std::move(times);
-  d.candidate_cpu_ms = std::move(cpu_times);
-  if (!own) d.pass = PassOutcome::kInOncomingLane;
-  else if (kind == PlanKind::kPass) d.pass = OwnLaneOutcome(s, *own, &d.solution, kind);
-  else d.pass = OwnLaneOutcome(s, *own, pass_solution ? &*pass_solution : nullptr, kind);
+  p.problems.emplace_back(PlanKind::kPaper, &s.instance);
+  Decision d = p.chosen ? Apply(cav, std::move(*p.chosen), p.kind) : Fallback(cav, p.problems, s.instance, std::move(paper));
+  d.seeks_sight = p.seeks_sight;
+  d.contingent = p.contingent;
+  d.candidate_solve_ms = std::move(p.times);
+  d.candidate_cpu_ms = std::move(p.cpu_times);
+  d.pass = p.pass;
   return d;
 }
 

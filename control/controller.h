@@ -34,7 +34,9 @@ enum class PlanKind { kNone, kPaper, kStay, kPass, kCommitted };
 // yields to an overtaker coming towards it (no pass problem); the pass problem was proven
 // infeasible, or left without a plan by a limit; it had a plan that did not beat staying by
 // control.pass_gain; or its plan was applied.
-enum class PassOutcome { kNone, kInOncomingLane, kNoSlowerLeader, kYield, kInfeasible, kUnsolved, kNotChosen, kApplied };
+// (control.pass_rule = contingency: the pass plan's first step left no safe exit.)
+enum class PassOutcome { kNone, kInOncomingLane, kNoSlowerLeader, kYield, kInfeasible, kUnsolved, kNotChosen, kNoExit,
+                         kApplied };
 
 struct Decision {
   double target_speed = 0.0;  // speed to reach at the end of the period (u(1)), m/s
@@ -50,6 +52,7 @@ struct Decision {
   ShieldOutcome shield;         // what the safety shield changed (safe profile)
   PassOutcome pass = PassOutcome::kNone;  // safe profile: what happened to the pass
   bool seeks_sight = false;               // control.seek_sight: the stay problem had the sight-seeking cap
+  bool contingent = false;                // control.pass_rule = contingency: the exit plan of a nominal pass was applied
 };
 
 // Whether `situation` has a same-direction own-lane leader slower than v̄ - 1 m/s (one that holds
@@ -89,7 +92,9 @@ double PeriodCpuMs(const Decision& decision);
 // What a CAV broadcasts for `decision` made at `time` (v2v.share_plans, shared_plans.h): the
 // applied plan, its u(1) the target speed the shield left (a speed cap lowers it); a
 // retraction when no backend plan was applied as planned (a fallback, or a lane change the
-// shield vetoed), so that its receivers predict it by regression.
+// shield vetoed), or when the plan applied is a contingency pass's exit plan (the CAV means to
+// go on as the nominal plan does, so neither plan says where it will be), so that its receivers
+// predict it by regression.
 SharedPlan PlanToShare(const VehicleState& cav, const Decision& decision, double dt, double time);
 
 // The previous plan shifted by one period: u(2..H), u(H) repeated; the same for lanes.
@@ -139,6 +144,16 @@ class Controller {
   // Fallback stage 0: the CAV's previous plan shifted, applied when feasible for one of `problems`.
   std::optional<Decision> FollowPrevious(const std::string& cav, const Problems& problems);
   Decision DecideSafe(const std::string& cav, const Situation& situation);
+  struct SafePeriod;
+  // A solve of the period `p` (its times kept for the decision).
+  solvers::Solution SolveIn(SafePeriod& p, const std::string& cav, std::string_view problem,
+                            const formulation::Instance& instance);
+  // The candidate problems of a CAV in its own lane, or in the oncoming lane, solved and chosen.
+  void DecideOwnLane(SafePeriod& p, const std::string& cav, const Situation& situation);
+  void DecideOncomingLane(SafePeriod& p, const std::string& cav, const Situation& situation);
+  // Contingency (contingency.h): solves the worst-case problem one step after `nominal`'s first
+  // step; when the exit plan it gives is feasible for the worst case, chooses `nominal` with it.
+  bool TryExit(SafePeriod& p, const std::string& cav, const Situation& situation, const solvers::Solution& nominal);
 
   std::unique_ptr<solvers::Backend> backend_;
   ControlSettings settings_;

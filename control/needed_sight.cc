@@ -1,5 +1,8 @@
 #include "control/needed_sight.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "control/candidate_problems.h"
 #include "control/controller.h"
 
@@ -25,6 +28,23 @@ bool PassFeasibleWithSight(const Situation& s, double sight, const ControlSettin
   return solvers::HasPlan(solution.status) && !solution.plan.u.empty();
 }
 
+// `s` without its known opposite-direction vehicles in the oncoming lane (selected and instance
+// rows, which come in the same order).
+Situation WithoutOncomingTraffic(const Situation& s) {
+  Situation out = s;
+  out.selected.clear();
+  out.instance.vehicles.clear();
+  const std::size_t n = std::min(s.selected.size(), s.instance.vehicles.size());
+  for (std::size_t p = 0; p < s.instance.vehicles.size(); ++p) {
+    const bool oncoming = p < n && s.selected[p].lane == formulation::kOncomingLane &&
+                          s.selected[p].track.state.dir != s.ego.dir;
+    if (oncoming) continue;
+    if (p < n) out.selected.push_back(s.selected[p]);
+    out.instance.vehicles.push_back(s.instance.vehicles[p]);
+  }
+  return out;
+}
+
 }  // namespace
 
 double RoadAhead(const Situation& s) { return s.frame.road_length - s.frame.S(s.ego.x); }
@@ -35,7 +55,13 @@ std::optional<NeededSight> MeasureNeededSight(const Situation& situation, const 
   const Situation& s = situation;
   const double road_end = RoadAhead(s);
   NeededSight out;
-  if (!(road_end > 0) || !PassFeasibleWithSight(s, road_end, settings, cav, backend, out.solves)) return std::nullopt;
+  if (!PassProblemWithSight(s, road_end, settings, cav)) return std::nullopt;
+  if (!(road_end > 0) || !PassFeasibleWithSight(s, road_end, settings, cav, backend, out.solves)) {
+    out.sight = std::numeric_limits<double>::infinity();
+    const bool free = PassFeasibleWithSight(WithoutOncomingTraffic(s), road_end, settings, cav, backend, out.solves);
+    out.blocked = free ? PassBlock::kOncoming : PassBlock::kOwnLane;
+    return out;
+  }
   // Invariant: infeasible at lo (or lo = 0), feasible at hi.
   double lo = 0.0, hi = road_end;
   while (hi - lo > resolution) {

@@ -16,9 +16,15 @@
 
 namespace overtake::control {
 
+// What blocks a pass that no sight would let start: the known oncoming vehicles (it is feasible
+// without them), or the own lane (still infeasible without them: the queue to pass, the gaps to
+// return into, the horizon, the road end).
+enum class PassBlock { kNone, kOncoming, kOwnLane };
+
 struct NeededSight {
-  double sight = 0.0;  // m; the smallest S found feasible (within `resolution` of the least)
-  int solves = 0;      // backend solves the bisection took
+  double sight = 0.0;                   // m; the smallest S found feasible (within `resolution`); infinite when blocked
+  PassBlock blocked = PassBlock::kNone;
+  int solves = 0;                       // backend solves it took
 };
 
 // The pass problem of `situation` (candidate_problems.h) with the unknown part of the oncoming
@@ -29,9 +35,10 @@ std::optional<formulation::Instance> PassProblemWithSight(Situation situation, d
 // The distance from the ego to the road end in its direction, m.
 double RoadAhead(const Situation& situation);
 
-// nullopt when the situation has no pass problem (no slower leader, the ego yields, or it is
-// in the oncoming lane) or when the pass problem is infeasible or unsolved even at S = D
-// (known traffic blocks the pass; a backend that proves nothing counts as infeasible).
+// nullopt when the situation has no pass problem (no slower leader, the ego yields, or it is in
+// the oncoming lane). Blocked when the pass problem is infeasible or unsolved even at S = D (a
+// backend that proves nothing counts as infeasible); then solved once more without the known
+// oncoming vehicles to tell what blocks it.
 std::optional<NeededSight> MeasureNeededSight(const Situation& situation, const ControlSettings& settings,
                                               const CavSettings& cav, solvers::Backend& backend,
                                               double resolution = 5.0);

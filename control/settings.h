@@ -67,6 +67,11 @@ struct CavSettings {
 // profile (stay and pass problems with commitment, and the safety shield; docs/decisions/sim.md).
 enum class Profile { kSafe, kPaper };
 
+// When the safe profile starts and continues a pass (candidate_problems.h): only on a plan that
+// completes it against the worst case (kComplete), or while the first step of a plan aimed at a
+// completion leaves a safe exit against the worst case (kContingency).
+enum class PassRule { kComplete, kContingency };
+
 struct ControlSettings {
   Profile profile = Profile::kSafe;  // safe | paper
   int horizon = 20;                  // H (paper: 10 s at 0.5 s)
@@ -91,6 +96,10 @@ struct ControlSettings {
   double head_on_time = 1.0;         // extra time-to-collision kept to oncoming vehicles in the oncoming lane, s
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   bool pull_out_cap = true;          // the pass plan keeps the shield's pull-out stopping distance at u(1)
+  PassRule pass_rule = PassRule::kComplete;  // complete | contingency
+  // kContingency: the nominal problem's unseen vehicle beyond the sight comes at
+  // cav.unseen_hdv_speed (true), or there is none: only the known traffic (false).
+  bool contingency_unseen_hdv = true;
   // Sight-seeking: behind a slower leader, while the pass is infeasible with the sight the CAV
   // has but feasible with the whole road seen, u(1) <= v_leader + seek_sight_gain (z - z*), so
   // that the front-to-front gap z tends to z*, where the CAV's own sensor sees the other lane to

@@ -44,7 +44,7 @@ struct ChoiceNames<control::PlanKind> {
 
 template <>
 struct ChoiceNames<control::PassOutcome> {
-  static constexpr std::array<ChoiceOption<control::PassOutcome>, 8> options{{
+  static constexpr std::array<ChoiceOption<control::PassOutcome>, 9> options{{
       {control::PassOutcome::kNone, "", "the paper's profile: no pass problem"},
       {control::PassOutcome::kInOncomingLane, "in_oncoming_lane", "in the oncoming lane (passing or returning)"},
       {control::PassOutcome::kNoSlowerLeader, "no_slower_leader", "no same-direction own-lane leader slower than v_max - 1 m/s"},
@@ -52,7 +52,19 @@ struct ChoiceNames<control::PassOutcome> {
       {control::PassOutcome::kInfeasible, "infeasible", "the pass problem was proven infeasible"},
       {control::PassOutcome::kUnsolved, "unsolved", "the pass problem was left without a plan by a limit"},
       {control::PassOutcome::kNotChosen, "not_chosen", "the pass plan did not beat staying by control.pass_gain"},
+      {control::PassOutcome::kNoExit, "no_exit", "control.pass_rule = contingency: the pass plan's first step left no safe exit"},
       {control::PassOutcome::kApplied, "applied", "the pass plan was applied"},
+  }};
+};
+
+template <>
+struct ChoiceNames<control::PassRule> {
+  static constexpr std::array<ChoiceOption<control::PassRule>, 2> options{{
+      {control::PassRule::kComplete, "complete",
+       "a pass starts only on a plan that completes it against the worst case (complete-the-pass)"},
+      {control::PassRule::kContingency, "contingency",
+       "a pass starts and goes on while the first step of a plan completing it against unseen HDVs leaves a safe exit "
+       "against the worst case"},
   }};
 };
 

@@ -83,7 +83,7 @@ void ClosedLoop::ControlPeriod(double time) {
     perception_.SharePlan(control::PlanToShare(cav, decision, settings_.control.period, time));
     metrics_.OnDecision(backend_name_, decision, metrics_.Measuring(time));
     metrics_.OnPass(decision.pass, situation.oncoming_sight, metrics_.Measuring(time));
-    const std::optional<double> needed = SampleNeededSight(situation, decision, metrics_.Measuring(time));
+    const std::optional<control::NeededSight> needed = SampleNeededSight(situation, decision, metrics_.Measuring(time));
     if (needed) metrics_.OnNeededSight(*needed);
     outputs_.Solve(time, cav, backend_name_, situation, decision, needed);
     Actuate(cav, decision);
@@ -91,16 +91,15 @@ void ClosedLoop::ControlPeriod(double time) {
   RemoveVehicle();
 }
 
-std::optional<double> ClosedLoop::SampleNeededSight(const control::Situation& situation,
-                                                    const control::Decision& decision, bool measured) {
+std::optional<control::NeededSight> ClosedLoop::SampleNeededSight(const control::Situation& situation,
+                                                                 const control::Decision& decision, bool measured) {
   using control::PassOutcome;
   const int every = settings_.run.sight_needed_every;
   const PassOutcome p = decision.pass;
   const bool question = p == PassOutcome::kInfeasible || p == PassOutcome::kUnsolved || p == PassOutcome::kNotChosen ||
                         p == PassOutcome::kApplied;
   if (every <= 0 || faulty_ || !measured || !question || pass_questions_++ % every != 0) return std::nullopt;
-  const std::optional<control::NeededSight> need = controller_.MeasureNeededSight(situation);
-  return need ? need->sight : std::numeric_limits<double>::infinity();
+  return controller_.MeasureNeededSight(situation);
 }
 
 void ClosedLoop::RemoveVehicle() {

@@ -60,10 +60,9 @@ class ClosedLoop {
   // of the CAVs that decided before it), the selected vehicles and their predictions.
   control::Situation Predict(const control::VehicleState& cav, double time);
   // sim.sight_needed_every: the sight the pass of `situation` needs, at every N-th measured
-  // decision behind a slower leader with a pass problem (infinite: blocked at every sight);
-  // nullopt when not sampled. Off under solver faults (the extra solves would draw them).
-  std::optional<double> SampleNeededSight(const control::Situation& situation, const control::Decision& decision,
-                                          bool measured);
+  // decision behind a slower leader with a pass problem; nullopt when not sampled. Off under solver faults (the extra solves would draw them).
+  std::optional<control::NeededSight> SampleNeededSight(const control::Situation& situation,
+                                                       const control::Decision& decision, bool measured);
   // Speed ramp and lane command of one decision; counts lane changes SUMO refused.
   void Actuate(const control::VehicleState& cav, const control::Decision& decision);
   // faults.vehicle_removal: after the period's decisions, a vehicle near a CAV vanishes.

@@ -73,9 +73,10 @@ void Metrics::OnPass(control::PassOutcome outcome, double sight, bool measured) 
     sight_behind_leader_.push_back(sight);
 }
 
-void Metrics::OnNeededSight(double needed) {
-  if (std::isfinite(needed)) sight_needed_.push_back(needed);
-  else ++sight_needed_blocked_;
+void Metrics::OnNeededSight(const control::NeededSight& needed) {
+  if (needed.blocked == control::PassBlock::kOncoming) ++blocked_by_oncoming_;
+  else if (needed.blocked == control::PassBlock::kOwnLane) ++blocked_by_own_lane_;
+  else sight_needed_.push_back(needed.sight);
 }
 
 void Metrics::OnPrediction(const std::vector<control::Selected>& selected, bool measured) {
@@ -170,9 +171,12 @@ nlohmann::json Metrics::MetricsJson(const std::vector<Attempt>& attempts, const 
     const SampleStats sight = ComputeStats(sight_behind_leader_);
     j["sight_behind_leader_m"] = {{"count", sight.count}, {"mean", sight.mean}, {"p10", sight.p10},
                                   {"p50", sight.p50}, {"p90", sight.p90}};
-    if (!sight_needed_.empty() || sight_needed_blocked_ > 0) {
+    const long blocked = blocked_by_oncoming_ + blocked_by_own_lane_;
+    if (!sight_needed_.empty() || blocked > 0) {
       const SampleStats need = ComputeStats(sight_needed_);
-      j["sight_needed_behind_leader_m"] = {{"count", need.count}, {"blocked", sight_needed_blocked_},
+      j["sight_needed_behind_leader_m"] = {{"count", need.count}, {"blocked", blocked},
+                                           {"blocked_by_oncoming", blocked_by_oncoming_},
+                                           {"blocked_by_own_lane", blocked_by_own_lane_},
                                            {"mean", need.mean}, {"p10", need.p10}, {"p50", need.p50},
                                            {"p90", need.p90}};
     }

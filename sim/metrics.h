@@ -42,9 +42,8 @@ class Metrics {
   // (m; infinite: unlimited), counted in the measured window; the sight is sampled at the
   // decisions behind a slower leader in the own lane.
   void OnPass(control::PassOutcome outcome, double sight, bool measured);
-  // The sight one sampled pass needed (sim.sight_needed_every), m; infinite: no sight would do
-  // (known traffic blocks the pass).
-  void OnNeededSight(double needed);
+  // The sight one sampled pass needed (sim.sight_needed_every), or what blocks it.
+  void OnNeededSight(const control::NeededSight& needed);
   // The vehicles selected for one decision: how its CAVs were predicted (shared plan or regression).
   void OnPrediction(const std::vector<control::Selected>& selected, bool measured);
 
@@ -69,7 +68,7 @@ class Metrics {
   std::map<control::PassOutcome, long> pass_outcomes_;  // measured window
   std::vector<double> sight_behind_leader_;          // m, decisions behind a slower leader, measured window
   std::vector<double> sight_needed_;                 // m, the sampled ones of them that a sight would unblock
-  long sight_needed_blocked_ = 0;                    // sampled ones that no sight would unblock
+  long blocked_by_oncoming_ = 0, blocked_by_own_lane_ = 0;  // sampled ones that no sight would unblock
   std::vector<double> period_ms_;  // every solve of a period together
   std::vector<double> period_cpu_ms_;  // the same, CPU time of the solving thread
   std::map<std::string, std::vector<double>> solve_ms_;

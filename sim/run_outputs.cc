@@ -18,6 +18,12 @@ std::string ShieldText(const control::ShieldOutcome& o) {
   return o.speed_capped ? "speed" : o.change_vetoed ? "lane" : "";
 }
 
+// "" (not sampled, or a sight would do), "oncoming" or "own_lane": what blocks a sampled pass.
+std::string BlockText(const std::optional<control::NeededSight>& need) {
+  if (!need || need->blocked == control::PassBlock::kNone) return "";
+  return need->blocked == control::PassBlock::kOncoming ? "oncoming" : "own_lane";
+}
+
 }  // namespace
 
 RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every,
@@ -28,7 +34,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path d
       solves_(out / "solves.csv", {"time_s", "vehicle", "backend", "status", "ms", "nodes", "objective", "fallback",
                                    "fallback_status", "fallback_ms", "lane", "target_lane", "speed", "target_speed",
                                    "vehicles", "plan", "shield", "period_ms", "period_cpu_ms", "sight_m", "pass",
-                                   "sight_needed_m"}),
+                                   "sight_needed_m", "pass_blocked_by"}),
       trajectories_(out / "trajectories.csv",
                     {"time_s", "vehicle", "type", "direction", "position_m", "lane", "speed_mps"}),
       dump_dir_(std::move(dump_dir)),
@@ -46,7 +52,7 @@ void RunOutputs::Attempt(const sim::Attempt& a, bool measured, const AttemptSafe
 
 void RunOutputs::Solve(double time, const control::VehicleState& cav, const std::string& backend,
                        const control::Situation& situation, const control::Decision& d,
-                       std::optional<double> sight_needed) {
+                       const std::optional<control::NeededSight>& sight_needed) {
   const formulation::Instance& instance = situation.instance;
   // Unlimited sight (global mode: the whole road) is an empty cell.
   const double sight = situation.oncoming_sight;
@@ -59,7 +65,8 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                std::to_string(instance.vehicles.size()), std::string(config::ToString(d.plan)), ShieldText(d.shield),
                io::CsvNumber(control::PeriodSolveMs(d)), io::CsvNumber(control::PeriodCpuMs(d)),
                std::isfinite(sight) ? io::CsvNumber(sight) : "", std::string(config::ToString(d.pass)),
-               !sight_needed ? "" : std::isfinite(*sight_needed) ? io::CsvNumber(*sight_needed) : "inf"});
+               !sight_needed ? "" : std::isfinite(sight_needed->sight) ? io::CsvNumber(sight_needed->sight) : "inf",
+               BlockText(sight_needed)});
 }
 
 void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_view problem,

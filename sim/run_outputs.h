@@ -24,11 +24,10 @@ class RunOutputs {
 
   void Attempt(const sim::Attempt& attempt, bool measured, const AttemptSafety& safety);
   // One controller decision of `cav` at `time` in `situation` (its paper instance and sight
-  // distance), with the backend's name and, when measured, the sight its pass needed (m;
-  // infinite: blocked at every sight).
+  // distance), with the backend's name and, when sampled, the sight its pass needed.
   void Solve(double time, const control::VehicleState& cav, const std::string& backend,
              const control::Situation& situation, const control::Decision& decision,
-             std::optional<double> sight_needed = std::nullopt);
+             const std::optional<control::NeededSight>& sight_needed = std::nullopt);
   // Writes `instance`, problem `problem` of `cav` at `time`, every `dump_every`-th call, as
   // <dump_dir>/t<time in 0.1 s>_<cav>_<problem>.json; nothing without a dump folder.
   void DumpInstance(double time, const std::string& cav, std::string_view problem, const formulation::Instance& instance);

@@ -126,6 +126,8 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
   k.pull_out_cap = c.Boolean("control.pull_out_cap", k.pull_out_cap);
   k.seek_sight = c.Boolean("control.seek_sight", k.seek_sight);
+  k.pass_rule = config::ReadChoice(c, "control.pass_rule", k.pass_rule);
+  k.contingency_unseen_hdv = c.Boolean("control.contingency_unseen_hdv", k.contingency_unseen_hdv);
   k.seek_sight_gain = c.Number("control.seek_sight_gain", k.seek_sight_gain);
   control::SelectionLimits& sel = k.selection;
   const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;

@@ -77,6 +77,8 @@ const std::vector<MetricColumn>& MetricColumns() {
       {"sight_needed_p50_m", "metrics", "/sight_needed_behind_leader_m/p50", "sight the pass needs (sampled, sim.sight_needed_every), median (m)"},
       {"sight_needed_count", "metrics", "/sight_needed_behind_leader_m/count", "sampled decisions that some sight would let pass"},
       {"sight_needed_blocked", "metrics", "/sight_needed_behind_leader_m/blocked", "sampled decisions that no sight would let pass (known traffic)"},
+      {"sight_needed_blocked_oncoming", "metrics", "/sight_needed_behind_leader_m/blocked_by_oncoming", "... of which the known oncoming vehicles block the pass"},
+      {"sight_needed_blocked_own_lane", "metrics", "/sight_needed_behind_leader_m/blocked_by_own_lane", "... of which the own lane blocks it (the queue, the gaps, the horizon)"},
       {"solve_mean_ms", "timing", "/solve/mean", "MPC solve time, mean (ms)"},
       {"solve_p50_ms", "timing", "/solve/p50", "MPC solve time, median (ms)"},
       {"solve_p99_ms", "timing", "/solve/p99", "MPC solve time, 99th percentile (ms)"},

@@ -37,11 +37,12 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
      << "the sight distance at those decisions (m; mean over seeds of each run's 10th, 50th, 90th "
      << "percentile; global mode: the road to its end); where sampled (`sim.sight_needed_every`), the "
      << "sight the pass needs (median, against one unseen vehicle at the speed limit, by bisection on "
-     << "the pass problem) and the share of sampled decisions that no sight would let pass (known traffic "
-     << "blocks it).\n\n|";
+     << "the pass problem) and the shares of sampled decisions that no sight would let pass: blocked by the "
+     << "known oncoming vehicles (feasible without them), or by the own lane (the queue, the gaps to return "
+     << "into, the horizon).\n\n|";
   for (const std::string& label : aggregate.labels) md << " " << label << " |";
   md << " decisions/run | yield | infeasible | unsolved | not chosen | applied | sight p10 / p50 / p90 m |"
-     << " needed p50 m | blocked |\n|";
+     << " needed p50 m | blocked: oncoming / own lane |\n|";
   for (std::size_t i = 0; i < aggregate.labels.size() + 9; ++i) md << "---|";
   md << "\n";
   for (const SeedGroup& g : aggregate.groups) {
@@ -55,7 +56,9 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
     md << " " << Text("%.0f", MeanOf(g, "sight_p10_m")) << " / " << Text("%.0f", MeanOf(g, "sight_p50_m")) << " / "
        << Text("%.0f", MeanOf(g, "sight_p90_m")) << " | " << Text("%.0f", MeanOf(g, "sight_needed_p50_m")) << " | ";
     const double measured = MeanOf(g, "sight_needed_count") + MeanOf(g, "sight_needed_blocked");
-    md << Text("%.0f %%", measured > 0 ? 100 * MeanOf(g, "sight_needed_blocked") / measured : std::nan("")) << " |\n";
+    auto share = [&](const char* metric) { return measured > 0 ? 100 * MeanOf(g, metric) / measured : std::nan(""); };
+    md << Text("%.0f %%", share("sight_needed_blocked_oncoming")) << " / " << Text("%.0f %%", share("sight_needed_blocked_own_lane"))
+       << " |\n";
   }
   return md.str() + "\n";
 }

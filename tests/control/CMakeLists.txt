@@ -9,3 +9,5 @@ overtake_add_test(control_coverage_test SOURCES coverage_test.cc
                   LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)
 overtake_add_test(control_needed_sight_test SOURCES needed_sight_test.cc
                   LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)
+overtake_add_test(control_contingency_test SOURCES contingency_test.cc
+                  LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)

@@ -55,7 +55,11 @@ TEST(RearCover, ACoverEndsAtTheFirstVehicleTheSensorDoesNotReport) {
   // on; the observed set reports at most five, the nearest first: the sixth, at 140-145 m, is
   // seen and not reported, so the cover ends at its near end.
   Scene scene = {Veh("cav", kForward, 100, 15, false, true)};
-  for (int k = 0; k < 6; ++k) scene.push_back(Veh("o" + std::to_string(k), kBackward, 140 + 20 * k, 10));
+  for (int k = 0; k < 6; ++k) {
+    std::string id = "o";  // appended, not "o" + text: GCC 12's false -Wrestrict on that operator+
+    id += std::to_string(k);
+    scene.push_back(Veh(id, kBackward, 140 + 20 * k, 10));
+  }
   const SensorSettings sensor;
   const std::vector<Coverage> covers = SensorCoverage(scene[0], scene, sensor, kL, 0.0);
   EXPECT_NE(Find(covers, 1, 100, 240), nullptr);

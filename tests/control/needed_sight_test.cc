@@ -47,6 +47,26 @@ void AddQueue(Situation& s, int count) {
   }
 }
 
+// Oncoming vehicles at 10 m/s every `spacing` m from 60 m ahead of the ego to the road end,
+// known (selected, and rows of the instance in the same order).
+void AddOncomingStream(Situation& s, double spacing) {
+  for (double z = 60; 100 + z < kRoad; z += spacing) {
+    const VehicleState onc = testing::Veh("onc" + std::to_string(static_cast<int>(z)), kBackward, 100 + z, 10);
+    s.selected.push_back(Selected{testing::TrackOf(onc, 0), formulation::kOncomingLane, 100 + z, z});
+  }
+  // The instance rows follow the selected order: the leader first, then the stream.
+  formulation::Vehicle lead = s.instance.vehicles.front();
+  s.instance.vehicles = {lead};
+  for (std::size_t p = 1; p < s.selected.size(); ++p) {
+    formulation::Vehicle v;
+    v.id = s.selected[p].track.state.id;
+    v.lane = formulation::kOncomingLane;
+    v.length = 5;
+    for (int j = 0; j <= s.instance.horizon; ++j) v.s.push_back(s.selected[p].s0 - 10 * 0.5 * j), v.v.push_back(10);
+    s.instance.vehicles.push_back(v);
+  }
+}
+
 bool PassFeasible(Situation s, double sight, solvers::Backend& backend) {
   s.oncoming_sight = s.fast_sight = sight;
   const OwnLaneProblems own = OwnLaneProblemsOf(s, ControlSettings{}, CavSettings{});
@@ -86,17 +106,29 @@ TEST(NeededSight, GrowsWithTheLeadersSpeed) {
   EXPECT_GT(faster->sight, slow->sight);
 }
 
-TEST(NeededSight, NoneWithoutASlowerLeaderOrWhenKnownTrafficBlocksThePass) {
+TEST(NeededSight, NoneWithoutAPassProblem) {
   std::unique_ptr<solvers::Backend> bnb = solvers::Create("bnb");
   EXPECT_FALSE(MeasureNeededSight(BehindSlowLeader(19.5), ControlSettings{}, CavSettings{}, *bnb));
-  // A 360 m queue ahead of the leader: no sight makes the pass feasible within the horizon.
-  Situation blocked = BehindSlowLeader();
-  AddQueue(blocked, 60);
-  EXPECT_FALSE(MeasureNeededSight(blocked, ControlSettings{}, CavSettings{}, *bnb));
-  // In the oncoming lane there is no pass problem.
   Situation out = BehindSlowLeader();
-  out.instance.ego.lane = formulation::kOncomingLane;
+  out.instance.ego.lane = formulation::kOncomingLane;  // in the oncoming lane there is no pass problem
   EXPECT_FALSE(MeasureNeededSight(out, ControlSettings{}, CavSettings{}, *bnb));
+}
+
+TEST(NeededSight, BlockedByTheOwnLaneOrByTheOncomingTraffic) {
+  std::unique_ptr<solvers::Backend> bnb = solvers::Create("bnb");
+  // A 360 m queue ahead of the leader: no sight makes the pass feasible within the horizon.
+  Situation queue = BehindSlowLeader();
+  AddQueue(queue, 60);
+  const std::optional<NeededSight> q = MeasureNeededSight(queue, ControlSettings{}, CavSettings{}, *bnb);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(q->blocked, PassBlock::kOwnLane);
+  EXPECT_TRUE(std::isinf(q->sight));
+  // A stream of oncoming vehicles 50 m apart: blocked by them, feasible without them.
+  Situation stream = BehindSlowLeader();
+  AddOncomingStream(stream, 50);
+  const std::optional<NeededSight> o = MeasureNeededSight(stream, ControlSettings{}, CavSettings{}, *bnb);
+  ASSERT_TRUE(o.has_value());
+  EXPECT_EQ(o->blocked, PassBlock::kOncoming);
 }
 
 // Sight-seeking (control.seek_sight): u(1) <= v_leader + k (z - z*), floored at v0 - b_stay Ts / 2.

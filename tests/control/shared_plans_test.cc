@@ -183,7 +183,9 @@ TEST(PlanPrediction, OneVehiclePerLaneVisitedInertElsewhere) {
     const bool in_oncoming = j <= 2, in_own = j >= 2;
     EXPECT_EQ(!IsInert(in, oncoming->s[j]), in_oncoming) << j;
     EXPECT_EQ(!IsInert(in, own->s[j]), in_own) << j;
-    if (in_own) EXPECT_DOUBLE_EQ(own->s[j], 150 + 20 * kTs * j);
+    if (in_own) {
+      EXPECT_DOUBLE_EQ(own->s[j], 150 + 20 * kTs * j);
+    }
     EXPECT_DOUBLE_EQ(own->v[j], 20);
   }
   EXPECT_EQ(FirstPresentStep(in, *own), 2);

@@ -1,0 +1,142 @@
+// Contingency passes (control.pass_rule = contingency, candidate_problems.h): a pass starts on a
+// nominal plan only through an exit plan that shares its first step and is safe against the
+// worst case; when the worst case closes the way on, the committed (worst-case) plan returns.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <random>
+
+#include "control/candidate_problems.h"
+#include "control/controller.h"
+#include "control/needed_sight.h"
+#include "formulation/feasibility.h"
+#include "formulation/plan.h"
+#include "solvers/registry.h"
+#include "tests/control/scene_builders.h"
+
+namespace overtake::control {
+namespace {
+
+constexpr double kRoad = 2000.0;
+
+// The ego at x = 100 in `lane`, `ego_speed`, its front z m behind an own-lane leader at
+// `leader_speed` (front to front); the oncoming lane empty up to `sight`.
+Situation Scene(double ego_speed, double leader_speed, double z, double sight, int lane = formulation::kOwnLane) {
+  Situation s;
+  s.ego = testing::Veh("ego", kForward, 100, ego_speed, lane == formulation::kOncomingLane, true);
+  s.frame = Frame{kForward, kRoad};
+  s.oncoming_sight = s.fast_sight = sight;
+  const VehicleState lead = testing::Veh("lead", kForward, 100 + z, leader_speed);
+  s.selected = {Selected{testing::TrackOf(lead, 0), formulation::kOwnLane, 100 + z, z}};
+  s.instance.horizon = 20;
+  s.instance.ego = {100, ego_speed, lane, 5};
+  formulation::Vehicle v;
+  v.id = "lead";
+  v.lane = formulation::kOwnLane;
+  for (int j = 0; j <= 20; ++j) v.s.push_back(100 + z + leader_speed * 0.5 * j), v.v.push_back(leader_speed);
+  s.instance.vehicles = {v};
+  return s;
+}
+
+// A known oncoming vehicle z m ahead at `speed` (selected, and its row after the leader's).
+void AddOncoming(Situation& s, double z, double speed) {
+  const VehicleState onc = testing::Veh("onc", kBackward, 100 + z, speed);
+  s.selected.push_back(Selected{testing::TrackOf(onc, 0), formulation::kOncomingLane, 100 + z, z});
+  formulation::Vehicle v;
+  v.id = "onc";
+  v.lane = formulation::kOncomingLane;
+  v.length = 5;
+  for (int j = 0; j <= s.instance.horizon; ++j) v.s.push_back(100 + z - speed * 0.5 * j), v.v.push_back(speed);
+  s.instance.vehicles.push_back(v);
+}
+
+ControlSettings Contingency() {
+  ControlSettings k;
+  k.pass_rule = PassRule::kContingency;
+  k.contingency_unseen_hdv = false;  // the nominal plan sees only the known traffic
+  return k;
+}
+
+// The worst-case problem of the period the decision was made in (from either lane): back in the
+// own lane by H against the unseen vehicle at the sight end and the known vehicles' errors.
+formulation::Instance WorstCase(const Situation& s, const ControlSettings& k) {
+  return WorstCaseProblem(s, k, CavSettings{});
+}
+
+// Closing in on a leader with too little sight to complete the pass against the worst case: the
+// complete rule stays behind; the contingency rule pulls out within a few periods, each step
+// through an exit plan that is safe against the worst case and, at this sight, returns behind
+// the leader (completing ahead is what the worst case rules out).
+TEST(Contingency, APassStartsOnlyBecauseTheReturnBehindStaysOpen) {
+  std::unique_ptr<solvers::Backend> bnb = solvers::Create("bnb");
+  const ControlSettings k = Contingency();
+  Controller controller(solvers::Create("bnb"), k);
+  Controller plain(solvers::Create("bnb"), ControlSettings{});
+  double v = 14, z = 30;
+  bool pulled_out = false;
+  for (int period = 0; period < 6 && !pulled_out; ++period) {
+    Situation s = Scene(v, 8, z, 0);
+    const std::optional<NeededSight> need = MeasureNeededSight(s, ControlSettings{}, CavSettings{}, *bnb);
+    ASSERT_TRUE(need && need->blocked == PassBlock::kNone);
+    s.oncoming_sight = s.fast_sight = need->sight - 60;  // too short to complete against the worst case
+    const Decision stays = plain.Decide("ego", s);
+    EXPECT_EQ(stays.pass, PassOutcome::kInfeasible);
+    EXPECT_EQ(stays.target_lane, formulation::kOwnLane);
+    const Decision d = controller.Decide("ego", s);
+    ASSERT_EQ(d.pass, PassOutcome::kApplied) << "period " << period;
+    ASSERT_TRUE(d.contingent);
+    const formulation::Plan& exit = d.solution.plan;
+    EXPECT_DOUBLE_EQ(exit.u.front(), d.target_speed);
+    EXPECT_TRUE(formulation::CheckFeasibility(WorstCase(s, k), exit).feasible);
+    const std::vector<double> ego = formulation::EgoPositions(s.instance, exit.u);
+    EXPECT_EQ(exit.lane.back(), formulation::kOwnLane);
+    EXPECT_LT(ego.back(), s.instance.vehicles.front().s.back() - s.instance.vehicles.front().length);
+    pulled_out = d.target_lane == formulation::kOncomingLane;
+    z += 0.5 * 8 - 0.5 * (v + d.target_speed) / 2;  // one period on
+    v = d.target_speed;
+  }
+  EXPECT_TRUE(pulled_out);
+}
+
+TEST(Contingency, AnOncomingVehicleAppearingLeavesTheReturnWhichTheControllerTakes) {
+  const ControlSettings k = Contingency();
+  // In the oncoming lane beside the leader's rear, and an oncoming vehicle appears 120 m ahead
+  // at 15 m/s: completing ahead is out, a return behind the leader is the only safe plan. The
+  // controller takes one (contingent or committed), safe against the worst case.
+  Situation s = Scene(11, 8, 8, 400, formulation::kOncomingLane);
+  AddOncoming(s, 120, 15);
+  Controller controller(solvers::Create("bnb"), k);
+  const Decision d = controller.Decide("ego", s);
+  ASSERT_EQ(d.fallback, FallbackKind::kNone);
+  EXPECT_EQ(d.plan, PlanKind::kCommitted);
+  const formulation::Plan& back = d.solution.plan;
+  EXPECT_TRUE(formulation::CheckFeasibility(CommittedProblem(s, k, CavSettings{}), back).feasible);
+  const std::vector<double> ego = formulation::EgoPositions(s.instance, back.u);
+  EXPECT_EQ(back.lane.back(), formulation::kOwnLane);
+  EXPECT_LT(ego.back(), s.instance.vehicles.front().s.back());  // behind the leader
+}
+
+// The invariant the argument rests on (docs/decisions/sim.md, "Contingency passes"): whatever the
+// scene, a contingent decision applies a plan that is feasible for the worst-case problem of its
+// period, so a safe continuation (its shifted tail) exists if the world keeps within the model.
+TEST(Contingency, EveryContingentPlanIsSafeAgainstTheWorstCaseOnRandomScenes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> speed(5, 18), gap(12, 60), sight(60, 600), onc(40, 600), onc_v(0, 18);
+  const ControlSettings k = Contingency();
+  int contingent = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int lane = trial % 3 == 0 ? formulation::kOncomingLane : formulation::kOwnLane;
+    Situation s = Scene(speed(rng), speed(rng) * 0.6, gap(rng), sight(rng), lane);
+    if (trial % 2 == 0) AddOncoming(s, onc(rng), onc_v(rng));
+    Controller controller(solvers::Create("bnb"), k);
+    const Decision d = controller.Decide("ego", s);
+    if (!d.contingent) continue;
+    ++contingent;
+    const formulation::Instance worst = WorstCase(s, k);
+    EXPECT_TRUE(formulation::CheckFeasibility(worst, d.solution.plan).feasible) << "trial " << trial;
+  }
+  EXPECT_GT(contingent, 20);  // the property was put to the test
+}
+
+}  // namespace
+}  // namespace overtake::control
