@@ -44,7 +44,9 @@ def main():
     fig, ax = plt.subplots(figsize=(6, 4))
     for mode, rows in agg.groupby("mode", observed=True):
         rows = rows.sort_values("flow")
-        line, = ax.plot(rows["flow"], rows["success_ratio_mean"], marker="o", label=mode)
+        attempted = rows["success_ratio_mean"].notna().any()  # a ratio needs attempts
+        line, = ax.plot(rows["flow"], rows["success_ratio_mean"], marker="o",
+                        label=mode if attempted else f"{mode} (no attempts)")
         ax.fill_between(rows["flow"], rows["success_ratio_lo"], rows["success_ratio_hi"], color=line.get_color(),
                         alpha=0.2)
     ax.set_xlabel("traffic flow (veh/min per direction)")

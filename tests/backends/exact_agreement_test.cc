@@ -87,8 +87,9 @@ void ExpectNeverWorseThanDefaultEnumeration(const std::string& dir) {
     }
     EXPECT_LE(*got.bound, got.objective + 1e-9);
     EXPECT_GE(*got.bound, got.objective - testing::AgreementTolerance(got.objective));
-    if (solvers::HasPlan(heuristic.status))
+    if (solvers::HasPlan(heuristic.status)) {
       EXPECT_LE(got.objective, heuristic.objective + testing::AgreementTolerance(got.objective));
+    }
   }
 }
 
@@ -160,16 +161,23 @@ TEST(ExactAgreement, LimitedSearchReportsFeasibleOrTimeLimitNeverAWrongStatus) {
       ASSERT_TRUE(got.status == Status::kOptimal || got.status == Status::kFeasible ||
                   got.status == Status::kTimeLimit)
           << got.BriefReport();
-      if (got.bound) EXPECT_LE(*got.bound, full.objective + testing::AgreementTolerance(full.objective));
-      if (got.status == Status::kOptimal)
+      if (got.bound) {
+        EXPECT_LE(*got.bound, full.objective + testing::AgreementTolerance(full.objective));
+      }
+      if (got.status == Status::kOptimal) {
         EXPECT_NEAR(got.objective, full.objective, testing::AgreementTolerance(full.objective));
-      if (got.status == Status::kFeasible) EXPECT_GE(got.objective, full.objective - 1e-6);
+      }
+      if (got.status == Status::kFeasible) {
+        EXPECT_GE(got.objective, full.objective - 1e-6);
+      }
     }
     const auto timed = solvers::Create("bnb", {{"time_limit_ms", "1e-6"}})->Solve(instance);
     EXPECT_TRUE(timed.status == Status::kTimeLimit || timed.status == Status::kFeasible ||
                 timed.status == Status::kOptimal || timed.status == Status::kInfeasible)
         << timed.BriefReport();
-    if (timed.status == Status::kInfeasible) EXPECT_EQ(full.status, Status::kInfeasible);
+    if (timed.status == Status::kInfeasible) {
+      EXPECT_EQ(full.status, Status::kInfeasible);
+    }
   }
 }
 

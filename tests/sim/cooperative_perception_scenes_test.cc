@@ -77,7 +77,9 @@ TEST(CooperativePerceptionScenes, AnOncomingHdvInAHoleOfTheChainKeepsTheEgoInIts
       if (v.id == "cav.ab.s0") ego = &v;
       if (v.id == "hdv.ba.s5") hdv = &v;
     }
-    if (ego && hdv && ego->lane == 1) EXPECT_GT(ego->pos, 2000 - hdv->pos) << "at " << t.times[k] << " s";
+    if (ego && hdv && ego->lane == 1) {
+      EXPECT_GT(ego->pos, 2000 - hdv->pos) << "at " << t.times[k] << " s";
+    }
   }
   // Without the hidden HDV the same scene passes earlier: the wait was for it.
   ASSERT_FALSE(Simulate("hole_empty", Cooperative(kWithOccluder)).empty());
