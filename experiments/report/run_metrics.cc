@@ -71,6 +71,7 @@ const std::vector<MetricColumn>& MetricColumns() {
       {"pass_infeasible", "metrics", "/pass_outcomes/infeasible", "... the pass problem was infeasible"},
       {"pass_unsolved", "metrics", "/pass_outcomes/unsolved", "... the pass problem was left without a plan by a limit"},
       {"pass_yield", "metrics", "/pass_outcomes/yield", "... no pass problem: yielding to an overtaker"},
+      {"pass_no_exit", "metrics", "/pass_outcomes/no_exit", "... control.pass_rule = contingency: the pass plan's first step left no safe exit"},
       {"sight_p10_m", "metrics", "/sight_behind_leader_m/p10", "sight distance behind a slower leader, 10th percentile (m)"},
       {"sight_p50_m", "metrics", "/sight_behind_leader_m/p50", "sight distance behind a slower leader, median (m)"},
       {"sight_p90_m", "metrics", "/sight_behind_leader_m/p90", "sight distance behind a slower leader, 90th percentile (m)"},

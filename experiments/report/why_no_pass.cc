@@ -33,7 +33,8 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
   md << "## Why no pass\n\nAt every decision of a CAV behind a same-direction own-lane leader slower than "
      << "v̄ - 1 m/s (measured window): decisions per run, then their shares (means over the seeds of "
      << "per-run counts, so pooled): no pass problem because an overtaker comes (yield), pass problem "
-     << "infeasible, left without a plan by a limit, planned but not better than staying, applied; and "
+     << "infeasible, left without a plan by a limit, planned but not better than staying, planned but its "
+     << "first step left no safe exit (`control.pass_rule = contingency`), applied; and "
      << "the sight distance at those decisions (m; mean over seeds of each run's 10th, 50th, 90th "
      << "percentile; global mode: the road to its end); where sampled (`sim.sight_needed_every`), the "
      << "sight the pass needs (median, against one unseen vehicle at the speed limit, by bisection on "
@@ -41,9 +42,9 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
      << "known oncoming vehicles (feasible without them), or by the own lane (the queue, the gaps to return "
      << "into, the horizon).\n\n|";
   for (const std::string& label : aggregate.labels) md << " " << label << " |";
-  md << " decisions/run | yield | infeasible | unsolved | not chosen | applied | sight p10 / p50 / p90 m |"
+  md << " decisions/run | yield | infeasible | unsolved | not chosen | no exit | applied | sight p10 / p50 / p90 m |"
      << " needed p50 m | blocked: oncoming / own lane |\n|";
-  for (std::size_t i = 0; i < aggregate.labels.size() + 9; ++i) md << "---|";
+  for (std::size_t i = 0; i < aggregate.labels.size() + 10; ++i) md << "---|";
   md << "\n";
   for (const SeedGroup& g : aggregate.groups) {
     const double n = MeanOf(g, "pass_decisions");
@@ -51,7 +52,8 @@ std::string WhyNoPassMarkdown(const SeedAggregate& aggregate) {
     md << "|";
     for (const Assignment& a : g.values) md << " " << DisplayText(a.value) << " |";
     md << " " << Text("%.0f", n) << " |";
-    for (const char* outcome : {"pass_yield", "pass_infeasible", "pass_unsolved", "pass_not_chosen", "pass_applied"})
+    for (const char* outcome :
+         {"pass_yield", "pass_infeasible", "pass_unsolved", "pass_not_chosen", "pass_no_exit", "pass_applied"})
       md << " " << Text("%.1f %%", 100 * MeanOf(g, outcome) / n) << " |";
     md << " " << Text("%.0f", MeanOf(g, "sight_p10_m")) << " / " << Text("%.0f", MeanOf(g, "sight_p50_m")) << " / "
        << Text("%.0f", MeanOf(g, "sight_p90_m")) << " | " << Text("%.0f", MeanOf(g, "sight_needed_p50_m")) << " | ";

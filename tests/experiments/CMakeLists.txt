@@ -6,7 +6,7 @@ if(TARGET overtake_experiments)
   overtake_add_test(experiments_unit_test
     SOURCES sweep_spec_test.cc grid_test.cc point_validation_test.cc seed_statistics_test.cc aggregation_test.cc
             toml_text_test.cc executor_options_test.cc executor_scripts_test.cc progress_test.cc
-            parallel_executor_test.cc gnuplot_test.cc report_claims_test.cc
+            parallel_executor_test.cc gnuplot_test.cc report_claims_test.cc why_no_pass_test.cc
     LIBS overtake::experiments
     LABELS unit TIMEOUT 60)
   overtake_add_cli_test(experiments_sweep_cli_test SOURCES sweep_cli_test.cc LABELS unit TIMEOUT 60)
