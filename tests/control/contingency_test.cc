@@ -17,25 +17,9 @@
 namespace overtake::control {
 namespace {
 
-constexpr double kRoad = 2000.0;
 
-// The ego at x = 100 in `lane`, `ego_speed`, its front z m behind an own-lane leader at
-// `leader_speed` (front to front); the oncoming lane empty up to `sight`.
 Situation Scene(double ego_speed, double leader_speed, double z, double sight, int lane = formulation::kOwnLane) {
-  Situation s;
-  s.ego = testing::Veh("ego", kForward, 100, ego_speed, lane == formulation::kOncomingLane, true);
-  s.frame = Frame{kForward, kRoad};
-  s.oncoming_sight = s.fast_sight = sight;
-  const VehicleState lead = testing::Veh("lead", kForward, 100 + z, leader_speed);
-  s.selected = {Selected{testing::TrackOf(lead, 0), formulation::kOwnLane, 100 + z, z}};
-  s.instance.horizon = 20;
-  s.instance.ego = {100, ego_speed, lane, 5};
-  formulation::Vehicle v;
-  v.id = "lead";
-  v.lane = formulation::kOwnLane;
-  for (int j = 0; j <= 20; ++j) v.s.push_back(100 + z + leader_speed * 0.5 * j), v.v.push_back(leader_speed);
-  s.instance.vehicles = {v};
-  return s;
+  return testing::BehindLeader(ego_speed, leader_speed, z, sight, lane);
 }
 
 // A known oncoming vehicle z m ahead at `speed` (selected, and its row after the leader's).

@@ -8,6 +8,7 @@
 
 #include "control/candidate_problems.h"
 #include "control/controller.h"
+#include "control/coverage.h"
 #include "control/needed_sight.h"
 #include "solvers/registry.h"
 #include "tests/control/scene_builders.h"
@@ -17,22 +18,9 @@ namespace {
 
 constexpr double kRoad = 2000.0;
 
-// The ego at x = 100 and `ego_speed`, its front z m (front to front) behind a leader at
-// `leader_speed`; the oncoming lane empty.
+// The ego at x = 100 and `ego_speed`, its front z m behind a leader at `leader_speed`.
 Situation BehindSlowLeader(double leader_speed = 8.0, double ego_speed = 15.0, double z = 25.0) {
-  Situation s;
-  s.ego = testing::Veh("ego", kForward, 100, ego_speed, false, true);
-  s.frame = Frame{kForward, kRoad};
-  const VehicleState lead = testing::Veh("lead", kForward, 100 + z, leader_speed);
-  s.selected = {Selected{testing::TrackOf(lead, 0), formulation::kOwnLane, 100 + z, z}};
-  s.instance.horizon = 20;
-  s.instance.ego = {100, ego_speed, formulation::kOwnLane, 5};
-  formulation::Vehicle v;
-  v.id = "lead";
-  v.lane = formulation::kOwnLane;
-  for (int j = 0; j <= 20; ++j) v.s.push_back(100 + z + leader_speed * 0.5 * j), v.v.push_back(leader_speed);
-  s.instance.vehicles = {v};
-  return s;
+  return testing::BehindLeader(ego_speed, leader_speed, z, kUnlimitedSight);
 }
 
 // `count` more own-lane vehicles ahead of the leader, bumper to bumper (1 m gaps), at its speed:
