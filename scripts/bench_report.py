@@ -5,7 +5,7 @@ usage: bench_report.py OUT_BENCH_DIR DOC_PATH
 
 Reads out/bench/machine.txt (written by scripts/bench.sh), backends.txt (the latency table of
 backend_latency_benchmark), startup.txt and qp.txt (Google Benchmark aggregates),
-sparse_qp.txt, rounding.txt and scaling/exponents.csv; a suite that did not run is listed as
+sparse_qp.txt, rounding.txt, scaling/exponents.csv and python_gil.txt; a suite that did not run is listed as
 missing. Tables are copied, not recomputed: every number is the benchmark's own.
 """
 import csv
@@ -114,6 +114,11 @@ def main():
     else:
         md += ["not run", ""]
         missing.append("scaling")
+    text = read(os.path.join(out, "python_gil.txt"))
+    md += ["## Python: two threads solving at once (`benchmarks/python/gil_release.py`)", "",
+           block(text, tail=20) if text else "not run", ""]
+    if not text:
+        missing.append("python")
     if missing:
         md += ["Suites not run in this `make bench`: " + ", ".join(missing) + ".", ""]
     tmp = doc + ".tmp"
