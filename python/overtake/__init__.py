@@ -10,6 +10,7 @@
 Errors derive from overtake.Error; bad input raises InstanceError or SettingsError (ValueErrors)
 with the C++ message naming the field or key. README, "From Python".
 """
+from ._build import VERSION as __version__  # the project's version (CMakeLists.txt)
 from ._overtake import (Backend, CheckReport, Instance, Solution, backends, check, default_backend,
                         ego_positions, objective, solve)
 from .errors import (Error, InstanceError, NotARunError, SettingsError, SimulationError, SweepError,

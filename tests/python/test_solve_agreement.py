@@ -77,6 +77,10 @@ def test_backends_list_what_the_cli_lists():
     assert set(bnb["qp"]["choices"]) == {"dense", "sparse", "auto"} and bnb["qp"]["default"] == "auto"
 
 
+def test_version_is_the_clis():
+    assert cli("--version").stdout.split()[:2] == ["overtake", overtake.__version__]
+
+
 def test_a_backend_object_keeps_its_settings(instances):
     enum = overtake.Backend("ENUM", max_switches=1)
     assert enum.name == "enum" and not enum.is_exact(instances[0])
