@@ -1,6 +1,7 @@
 #include "fuzz/small_instance.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <fuzzer/FuzzedDataProvider.h>
@@ -10,9 +11,11 @@ namespace {
 
 double In(FuzzedDataProvider& bytes, double lo, double hi) { return bytes.ConsumeFloatingPointInRange(lo, hi); }
 
-// An objective weight: 0 or in [1e-3, 3]. A positive γ1 below about 1e-5 with γ3 = 0 makes the
-// node QP an almost flat LP on which the QP solver's proximal iterations (rho = 1e-4) stop at
-// their cap, and `enum` returns `error` (found by this fuzzer; README, "Fuzzing and sanitizers").
+// An objective weight: 0 or in [1e-3, 3]; the whole objective may then be scaled down (below).
+// A positive γ1 below about 1e-5 beside a γ2 of order 1 with γ3 = 0 makes the node QP an almost
+// flat LP in u on which the QP solver's proximal iterations (rho = 1e-4) stop at their cap (found
+// by this fuzzer; README, "Fuzzing and sanitizers"): still excluded. An objective whose weights
+// are all tiny is solved scaled (solvers/backend.h) and is decoded.
 double Weight(FuzzedDataProvider& bytes) { return bytes.ConsumeBool() ? 0.0 : In(bytes, 1e-3, 3.0); }
 
 // A vehicle moving along its own direction with constant acceleration `a` (speed >= 0); on the
@@ -56,6 +59,12 @@ formulation::Instance DecodeSmallInstance(const std::uint8_t* data, std::size_t 
   instance.ego.length = In(bytes, 3.0, 8.0);
   const int n = bytes.ConsumeIntegralInRange(0, kMaxSmallVehicles);
   for (int p = 0; p < n; ++p) instance.vehicles.push_back(DecodeVehicle(bytes, p, instance.horizon, instance.dt));
+  // Last, so the fields above decode as they did before: every weight times 10^-k, k in [3, 12]
+  // (fuzz/known/flat_lp.json: γ1 = 8e-13).
+  if (bytes.remaining_bytes() > 0 && bytes.ConsumeBool()) {
+    const double f = std::pow(10.0, -In(bytes, 3.0, 12.0));
+    instance.weights.speed *= f, instance.weights.lane *= f, instance.weights.smooth *= f;
+  }
   return instance;
 }
 

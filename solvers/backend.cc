@@ -11,6 +11,20 @@
 namespace overtake::solvers {
 namespace {
 
+// Weights all below this are solved scaled (WeightScale).
+constexpr double kTinyWeights = 1e-3;
+
+// The objective scaled by 1 / max(γ1, γ2, γ3) when every weight is below kTinyWeights and one
+// is positive (else 1): the minimisers are the same (a positive factor), and the node QPs'
+// proximal iterations, whose weight scales with P but not with q, reach the optimum (with
+// γ3 = 0 and γ1 = 8e-13 they crept towards it at q / ρ = 8e-9 per iteration and stopped at
+// their cap: fuzz/known/flat_lp.json).
+double WeightScale(const formulation::Instance& in) {
+  const formulation::Weights& w = in.weights;
+  const double largest = std::max({w.speed, w.lane, w.smooth});
+  return largest > 0 && largest < kTinyWeights ? 1.0 / largest : 1.0;
+}
+
 // CPU time of the calling thread, ms.
 double ThreadCpuMs() {
   timespec t{};
@@ -34,7 +48,16 @@ Solution Backend::Solve(const formulation::Instance& instance, const SolveOption
   try {
     const Deadline deadline(limit);
     const double cpu_start = ThreadCpuMs();
-    result = SolveValidated(instance, options, deadline);
+    const double scale = WeightScale(instance);
+    if (scale == 1.0) {
+      result = SolveValidated(instance, options, deadline);
+    } else {
+      formulation::Instance scaled = instance;
+      scaled.weights.speed *= scale, scaled.weights.lane *= scale, scaled.weights.smooth *= scale;
+      result = SolveValidated(scaled, options, deadline);
+      if (result.bound) *result.bound /= scale;
+      if (result.stats.root_bound) *result.stats.root_bound /= scale;
+    }
     result.solve_time_ms = deadline.ElapsedMs();
     result.cpu_time_ms = ThreadCpuMs() - cpu_start;
   } catch (const std::exception& e) {

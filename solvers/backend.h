@@ -29,7 +29,9 @@ class Backend {
   virtual bool IsExact(const formulation::Instance& instance) const = 0;
 
   // Validates the instance, runs the backend, times it, and passes every plan through
-  // the feasibility check on (C1)-(C4): a plan that fails it becomes status `error`.
+  // the feasibility check on (C1)-(C4): a plan that fails it becomes status `error`. An
+  // objective whose weights are all below 1e-3 is solved scaled to a largest weight of 1 (the
+  // same minimisers); the objective and bounds are reported unscaled.
   // Never throws for bad input; the result says what went wrong.
   Solution Solve(const formulation::Instance& instance, const SolveOptions& options = {});
 

@@ -38,3 +38,9 @@ overtake_add_test(backend_from_config_test
   SOURCES backend_from_config_test.cc
   LIBS overtake::solver_config
   LABELS unit)
+
+# Tiny objective weights (the fuzzer's flat LP): solved exactly, reported in the instance's units.
+overtake_add_test(backend_tiny_weights_test
+  SOURCES tiny_weights_test.cc
+  LIBS overtake::solvers overtake::test_support
+  LABELS unit TIMEOUT 60)
