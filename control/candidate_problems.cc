@@ -52,6 +52,22 @@ void InflateOncoming(const Situation& s, double accel, formulation::Instance& in
   }
 }
 
+void InflateOwnLane(const Situation& s, double accel, formulation::Instance& instance) {
+  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOwnLane || c.track.state.dir != s.ego.dir || c.planned) continue;
+    formulation::Vehicle& v = instance.vehicles[p];
+    const double sign = c.z >= 0 ? -1.0 : 1.0;  // a leader brakes harder, a follower accelerates
+    for (int j = 1; j <= instance.horizon; ++j) {
+      const double t = instance.dt * j;
+      const double speed = std::max(0.0, v.v[j] + sign * accel * t);
+      // A braking leader stops rather than backing up: ŝ never decreases.
+      v.s[j] = std::max(v.s[j - 1], v.s[j] + sign * accel * t * t / 2);
+      v.v[j] = speed;
+    }
+  }
+}
+
 void KeepHeadOnTime(double time, formulation::Instance& instance) {
   for (int p = 0; p < static_cast<int>(instance.vehicles.size()); ++p) {
     formulation::Vehicle& v = instance.vehicles[p];
@@ -133,6 +149,7 @@ formulation::Instance WorstCaseProblem(const Situation& s, const ControlSettings
   formulation::Instance worst = s.instance;
   if (worst.ego.lane == formulation::kOwnLane) ShrinkOwnLaneMargins(worst, StayAndBrakePlan(worst, settings.stay_decel));
   InflateOncoming(s, settings.pass_oncoming_accel, worst);
+  InflateOwnLane(s, settings.pass_oncoming_accel, worst);
   AddUnseenVehicle(s, cav, worst);
   KeepHeadOnTime(settings.head_on_time, worst);
   CloseOncomingLane(worst, worst.horizon, worst.horizon, kReturnWallId);

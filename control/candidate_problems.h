@@ -69,7 +69,8 @@ formulation::Instance CommittedProblem(const Situation& situation, const Control
 //     pass aims at, in the world as it probably is (nullopt in the own lane without a pass problem);
 //   worst case: back in the own lane by H, ahead of the leader or behind it (the committed
 //     problem, from either lane: the unseen vehicle of AddUnseenVehicle, the known oncoming
-//     vehicles closing in faster as in the pass problem, the head-on time; own-lane margins
+//     vehicles closing in faster as in the pass problem, the own-lane ones not predicted by a
+//     plan erring the same way (InflateOwnLane), the head-on time; own-lane margins
 //     shrunk as in the stay problem when starting there): what a safe exit must be feasible for
 //     (contingency.h).
 std::optional<formulation::Instance> NominalProblem(const Situation& situation, const ControlSettings& settings,
@@ -80,6 +81,12 @@ formulation::Instance WorstCaseProblem(const Situation& situation, const Control
 // The known oncoming vehicles of `situation` in `instance` closing in faster by `accel` (m/s²);
 // not those predicted by their shared plan (their sender plans around the ego's plan).
 void InflateOncoming(const Situation& situation, double accel, formulation::Instance& instance);
+
+// The known own-lane, same-direction vehicles of `situation` (not predicted by a plan) in
+// `instance` erring towards the ego by `accel` (m/s²): leaders ahead ŝp(j) -= a (Ts j)²/2 and
+// v̂p(j) -= a Ts j (never backing up, never below 0), followers behind ŝp(j) += a (Ts j)²/2 and
+// v̂p(j) += a Ts j: a return between them must leave room for their prediction errors.
+void InflateOwnLane(const Situation& situation, double accel, formulation::Instance& instance);
 
 // Head-on time: every oncoming vehicle of `instance` (in the oncoming lane, ahead of the ego
 // and closing in over the horizon; or the unseen body) gets T (max_j v̂q(j) + v̄) of extra length on the side facing the ego, so that the
