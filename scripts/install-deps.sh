@@ -27,6 +27,7 @@ packages=(
   python3-dev pybind11-dev   # the Python module `import overtake` (python/): headers and pybind11
   python3-numpy python3-pandas  # its arrays and DataFrames (Solution.u, load_run, load_sweep)
   python3-pytest         # its tests (tests/python, run by make test)
+  ccache                 # make mutants: a compiler cache across the mutant builds (without it they are only slower)
   parallel               # GNU parallel: `overtake sweep --executor parallel`, here or over ssh
   slurm-wlm munge        # Slurm (sbatch) and its authentication: `--executor slurm --submit`, the slurm test
 )

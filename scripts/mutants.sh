@@ -114,9 +114,13 @@ if [[ -f "$MARK" ]]; then
   touch "$SRC/$left"
   rm -f "$MARK" "$SRC/$left.unmutated"
 fi
+# ccache when the machine has it (scripts/install-deps.sh installs it; a build without it is
+# only slower).
+launcher=()
+if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 if [[ ! -f "$BUILD/CMakeCache.txt" ]]; then
   cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=OFF \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >"$WORK/configure.log" 2>&1
+    "${launcher[@]}" >"$WORK/configure.log" 2>&1
 fi
 echo "mutants: baseline build and unit suite in $WORK"
 build || { echo "mutants: the unmutated tree does not build ($WORK/build.log)"; exit 2; }
