@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "cli/exit_codes.h"
 #include "experiments/report/run_report.h"
 #include "experiments/report/sweep_report.h"
+#include "experiments/sweep/folder_lock.h"
 
 namespace overtake::cli {
 namespace {
@@ -49,7 +51,15 @@ int RunReport(const ReportArgs& args) {
     const fs::path dir = args.dir;
     if (!fs::exists(dir)) throw std::runtime_error(args.dir + ": no such folder");
     if (!fs::is_directory(dir)) throw std::runtime_error(args.dir + ": not a folder (expected a sweep or run folder)");
-    if (fs::exists(dir / "sweep.json")) return ReportSweep(dir);
+    if (fs::exists(dir / "sweep.json")) {
+      std::string why;  // not while a sweep writes the folder (experiments/sweep/folder_lock.h)
+      const std::optional<ex::FolderLock> lock = ex::FolderLock::TryTakeToRead(dir, &why);
+      if (!lock) {
+        std::cerr << "overtake report: " << why << "\n";
+        return kExitUsage;
+      }
+      return ReportSweep(dir);
+    }
     if (fs::exists(dir / "metrics.json")) return ReportRun(dir, args.direction);
     std::cerr << "overtake report: " << args.dir << ": neither a sweep folder (sweep.json) nor a run folder (metrics.json)\n";
     return kExitUsage;

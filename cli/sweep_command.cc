@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -16,6 +18,7 @@
 #include "cli/exit_codes.h"
 #include "experiments/report/sweep_report.h"
 #include "experiments/sweep/executor_options.h"
+#include "experiments/sweep/folder_lock.h"
 #include "experiments/sweep/local_executor.h"
 #include "experiments/sweep/parallel_executor.h"
 #include "experiments/sweep/progress.h"
@@ -97,8 +100,16 @@ int RunSweep(const SweepArgs& args) {
   const fs::path out = args.out;
   ex::ResolvedExecutor executor;
   ex::SweepPlan plan;
+  std::optional<ex::FolderLock> lock;
   try {  // Usage and config errors: found before anything is written.
     executor = ex::ResolveExecutor(args.executor);
+    plan = ex::PlanSweep(args.config_file, out);
+    // One sweep at a time in a folder: planned again under the lock, so that what another
+    // sweep finished meanwhile counts.
+    fs::create_directories(out);
+    std::string why;
+    lock = ex::FolderLock::TryTake(out, &why);
+    if (!lock) throw std::runtime_error(why);
     plan = ex::PlanSweep(args.config_file, out);
   } catch (const std::exception& e) {
     std::cerr << "overtake sweep: " << e.what() << "\n";

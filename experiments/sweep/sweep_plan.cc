@@ -1,5 +1,6 @@
 #include "experiments/sweep/sweep_plan.h"
 
+#include "experiments/sweep/folder_lock.h"
 #include "experiments/sweep/grid.h"
 #include "experiments/sweep/point_validation.h"
 #include "experiments/sweep/sweep_spec.h"
@@ -9,9 +10,9 @@ namespace overtake::experiments {
 namespace {
 
 // What a sweep folder may hold: what a sweep and its report write (kept: runs/ is how a
-// sweep resumes). Anything else means DIR is not a sweep folder.
+// sweep resumes; the lock file of folder_lock.h). Anything else means DIR is not a sweep folder.
 io::EntryKind ClassifySweepEntry(const std::string& name) {
-  for (const char* kept : {"sweep.json", "summary.csv", "runs", "parallel", "slurm", "report"})
+  for (const char* kept : {"sweep.json", "summary.csv", "runs", "parallel", "slurm", "report", FolderLock::kFileName})
     if (name == kept) return io::EntryKind::kKept;
   return io::EntryKind::kForeign;
 }

@@ -10,6 +10,8 @@ if(TARGET overtake_experiments)
     LIBS overtake::experiments
     LABELS unit TIMEOUT 60)
   overtake_add_cli_test(experiments_sweep_cli_test SOURCES sweep_cli_test.cc LABELS unit TIMEOUT 60)
+  overtake_add_cli_test(experiments_sweep_lock_test SOURCES sweep_lock_test.cc LIBS overtake::experiments
+                        LABELS unit TIMEOUT 60)
   overtake_add_cli_test(experiments_sweep_sumo_test SOURCES sweep_end_to_end_test.cc LABELS sumo TIMEOUT 600)
   overtake_add_cli_test(experiments_sweep_executors_test SOURCES sweep_executors_test.cc LIBS overtake::experiments
                         LABELS sumo TIMEOUT 600)
