@@ -8,7 +8,6 @@ backend's objective) and draws the empirical distribution of solve times (log sc
 500 ms control budget."""
 import argparse
 import glob
-import os
 
 import matplotlib
 matplotlib.use("Agg")
@@ -16,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import overtake  # noqa: E402
+from example_support import save_figure  # noqa: E402
 
 
 def solve_all(instances, backend):
@@ -57,10 +57,7 @@ def main():
     ax.set_xlabel("solve time (ms)")
     ax.set_ylabel("fraction of instances solved")
     ax.legend(loc="lower right")
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    fig.savefig(args.out, dpi=120)
-    print(f"figure: {args.out}")
+    save_figure(fig, args.out)
 
 
 if __name__ == "__main__":

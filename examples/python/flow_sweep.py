@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import overtake  # noqa: E402
+from example_support import save_figure  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -53,10 +54,7 @@ def main():
     ax.set_ylabel("success ratio (95% Wilson interval)")
     ax.set_ylim(0, 1.05)
     ax.legend(title="mode")
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(args.figure)), exist_ok=True)
-    fig.savefig(args.figure, dpi=120)
-    print(f"figure: {args.figure}")
+    save_figure(fig, args.figure)
 
 
 if __name__ == "__main__":

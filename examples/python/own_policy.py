@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import overtake  # noqa: E402
+from example_support import save_figure  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DEFAULT_INSTANCE = os.path.join(ROOT, "data", "sim-instances", "h20", "cooperative-t0002760_cav.ab.5.json")
@@ -133,10 +134,7 @@ def main():
     ax.set_xlabel("time (s)")
     ax.set_ylabel("position on the ego's axis (m)")
     ax.set_title("ego (red: own lane, green: oncoming), own-lane vehicles grey, oncoming blue", fontsize=9)
-    fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    fig.savefig(args.out, dpi=120)
-    print(f"figure: {args.out}")
+    save_figure(fig, args.out)
 
 
 if __name__ == "__main__":
