@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/experiments/sweep_results.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/temp_files.h"
 
@@ -18,10 +19,7 @@ using overtake::test_support::ReadTextFile;
 fs::path Scratch() { return overtake::test_support::ScratchFolder("overtake_sweep_cli"); }
 
 fs::path SweepFile() {
-  const fs::path file = Scratch() / "two.toml";
-  std::ofstream(file) << "base = \"" OVERTAKE_SOURCE_DIR "/experiments/configs/demo.toml\"\n"
-                      << "[grid]\n\"cav.mode\" = [\"single\", \"global\"]\n[set]\n\"sim.duration\" = 5\n";
-  return file;
+  return overtake::test_support::WriteTinySweep(Scratch(), "two", "\"cav.mode\" = [\"single\", \"global\"]\n", 5);
 }
 
 // `overtake sweep --config two.toml --out OUT <flags>`, OUT = Scratch()/<name>.

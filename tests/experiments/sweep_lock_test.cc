@@ -14,6 +14,7 @@
 #include <string>
 
 #include "experiments/sweep/folder_lock.h"
+#include "tests/experiments/sweep_results.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/temp_files.h"
 
@@ -26,10 +27,7 @@ using overtake::test_support::BinaryRun;
 fs::path Scratch() { return overtake::test_support::ScratchFolder("overtake_sweep_lock"); }
 
 fs::path SweepFile() {
-  const fs::path file = Scratch() / "two.toml";
-  std::ofstream(file) << "base = \"" OVERTAKE_SOURCE_DIR "/experiments/configs/demo.toml\"\n"
-                      << "[grid]\n\"cav.mode\" = [\"single\", \"global\"]\n[set]\n\"sim.duration\" = 5\n";
-  return file;
+  return overtake::test_support::WriteTinySweep(Scratch(), "two", "\"cav.mode\" = [\"single\", \"global\"]\n", 5);
 }
 
 // A child process that takes the lock of `dir`, says so through a pipe, and sleeps.
