@@ -248,6 +248,7 @@ bool Controller::TryExit(SafePeriod& p, const std::string& cav, const Situation&
 }
 
 void Controller::DecideOwnLane(SafePeriod& p, const std::string& cav, const Situation& s) {
+  oncoming_periods_.erase(cav);
   const bool contingency = settings_.pass_rule == PassRule::kContingency;
   p.own = OwnLaneProblemsOf(s, settings_, cav_);
   OwnLaneProblems& own = *p.own;
@@ -292,6 +293,19 @@ void Controller::DecideOwnLane(SafePeriod& p, const std::string& cav, const Situ
 void Controller::DecideOncomingLane(SafePeriod& p, const std::string& cav, const Situation& s) {
   p.committed = CommittedProblem(s, settings_, cav_);
   p.problems.emplace_back(PlanKind::kCommitted, &*p.committed);
+  const int periods = ++oncoming_periods_[cav];  // this decision included
+  // The return deadline: the plan the pass started on, periods ago, is back in the own lane at
+  // its step H, which is this period's step H - periods (at least 1).
+  if (settings_.return_deadline) {
+    formulation::Instance due = *p.committed;
+    const int step = std::max(1, due.horizon - periods);
+    CloseOncomingLane(due, step, due.horizon, kReturnWallId);
+    solvers::Solution back = SolveIn(p, cav, "committed_deadline", due);
+    if (Planned(back)) {
+      p.chosen = std::move(back), p.kind = PlanKind::kCommitted;
+      return;
+    }
+  }
   // Contingency: go on as the nominal plan does while its first step leaves a safe exit.
   if (settings_.pass_rule == PassRule::kContingency) {
     p.nominal = NominalProblem(s, settings_, cav_);

@@ -118,7 +118,10 @@ class Controller {
     return control::MeasureNeededSight(situation, settings_, cav_, *backend_);
   }
   // Forgets a CAV that left the road.
-  void Forget(const std::string& cav) { previous_.erase(cav); }
+  void Forget(const std::string& cav) {
+    previous_.erase(cav);
+    oncoming_periods_.erase(cav);
+  }
 
   std::string_view backend_name() const { return backend_->name(); }
 
@@ -159,6 +162,8 @@ class Controller {
   ControlSettings settings_;
   CavSettings cav_;
   std::map<std::string, formulation::Plan> previous_;
+  // Consecutive decisions each CAV has made in the oncoming lane (control.return_deadline).
+  std::map<std::string, int> oncoming_periods_;
   SolveObserver observer_;
 };
 

@@ -97,6 +97,11 @@ struct ControlSettings {
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   bool pull_out_cap = true;          // the pass plan keeps the shield's pull-out stopping distance at u(1)
   PassRule pass_rule = PassRule::kComplete;  // complete | contingency
+  // In the oncoming lane, first try the committed problem with the return due by the step the
+  // pass was planned to end at when it started (entry + H periods, at least step 1); the usual
+  // committed problem (back by H) only when that has no plan: an abort that takes the nearest
+  // gap instead of waiting beside a queue while the horizon recedes.
+  bool return_deadline = false;
   // kContingency: the nominal problem's unseen vehicle beyond the sight comes at
   // cav.unseen_hdv_speed (true), or there is none: only the known traffic (false).
   bool contingency_unseen_hdv = true;

@@ -127,6 +127,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.pull_out_cap = c.Boolean("control.pull_out_cap", k.pull_out_cap);
   k.seek_sight = c.Boolean("control.seek_sight", k.seek_sight);
   k.pass_rule = config::ReadChoice(c, "control.pass_rule", k.pass_rule);
+  k.return_deadline = c.Boolean("control.return_deadline", k.return_deadline);
   k.contingency_unseen_hdv = c.Boolean("control.contingency_unseen_hdv", k.contingency_unseen_hdv);
   k.seek_sight_gain = c.Number("control.seek_sight_gain", k.seek_sight_gain);
   control::SelectionLimits& sel = k.selection;

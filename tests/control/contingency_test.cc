@@ -3,8 +3,10 @@
 // worst case; when the worst case closes the way on, the committed (worst-case) plan returns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "control/candidate_problems.h"
 #include "control/controller.h"
@@ -98,6 +100,47 @@ TEST(Contingency, AnOncomingVehicleAppearingLeavesTheReturnWhichTheControllerTak
   const std::vector<double> ego = formulation::EgoPositions(s.instance, back.u);
   EXPECT_EQ(back.lane.back(), formulation::kOwnLane);
   EXPECT_LT(ego.back(), s.instance.vehicles.front().s.back());  // behind the leader
+}
+
+// The last step in the oncoming lane of a plan (0: none).
+int LastOncomingStep(const formulation::Plan& plan) {
+  int last = 0;
+  for (int j = 0; j < static_cast<int>(plan.lane.size()); ++j)
+    if (plan.lane[j] == formulation::kOncomingLane) last = j + 1;
+  return last;
+}
+
+// control.return_deadline: in the oncoming lane the plan is back in the own lane by the step the
+// pass was planned to end at (H - k at the k-th decision there), as long as such a plan exists;
+// back in the own lane the count starts again.
+TEST(ReturnDeadline, TheReturnIsDueWhereThePassWasPlannedToEnd) {
+  ControlSettings k;
+  k.return_deadline = true;
+  // Beside the first of a queue of ten at 8 m/s, bumper to bumper (1 m gaps), the road clear: the committed
+  // optimum passes the whole queue, late in the horizon.
+  Situation s = Scene(11, 8, 8, 1500, formulation::kOncomingLane);
+  for (int q = 1; q <= 9; ++q) {
+    formulation::Vehicle v = s.instance.vehicles.front();
+    v.id = "queue" + std::to_string(q);
+    for (double& x : v.s) x += 6.0 * q;
+    s.instance.vehicles.push_back(v);
+  }
+  const int H = s.instance.horizon;
+  const int free_return = LastOncomingStep(solvers::Create("bnb")->Solve(CommittedProblem(s, k, CavSettings{})).plan);
+  ASSERT_GT(free_return, 8) << "the scene does not need the deadline";
+  Controller controller(solvers::Create("bnb"), k);
+  bool bound = false;
+  for (int decision = 1; decision <= 12; ++decision) {
+    const Decision d = controller.Decide("ego", s);
+    ASSERT_EQ(d.fallback, FallbackKind::kNone) << "decision " << decision;
+    const int due = std::max(1, H - decision);
+    EXPECT_LT(LastOncomingStep(d.solution.plan), due) << "decision " << decision;
+    EXPECT_TRUE(formulation::CheckFeasibility(CommittedProblem(s, k, CavSettings{}), d.solution.plan).feasible);
+    bound = bound || due <= free_return;
+  }
+  EXPECT_TRUE(bound);
+  controller.Decide("ego", Scene(11, 8, 30, 1500));  // a decision in the own lane
+  EXPECT_EQ(LastOncomingStep(controller.Decide("ego", s).solution.plan), free_return);
 }
 
 // The invariant the argument rests on (docs/decisions/sim.md, "Contingency passes"): whatever the
