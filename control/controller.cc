@@ -262,8 +262,9 @@ void Controller::DecideOwnLane(SafePeriod& p, const std::string& cav, const Situ
   // Sight-seeking: a pass that only the sight stops (infeasible now, feasible with the whole
   // road seen) makes the stay problem open the gap to where the own sensor sees farthest.
   if (settings_.seek_sight && !contingency && pass && pass->status == solvers::Status::kInfeasible &&
-      s.oncoming_sight < RoadAhead(s)) {
-    const std::optional<formulation::Instance> seeing = PassProblemWithSight(s, RoadAhead(s), settings_, cav_);
+      s.oncoming_sight < s.frame.ToRoadEnd(s.ego.x)) {
+    const std::optional<formulation::Instance> seeing =
+        PassProblemWithSight(s, s.frame.ToRoadEnd(s.ego.x), settings_, cav_);
     p.seeks_sight = seeing && Planned(SolveIn(p, cav, "pass_seeing", *seeing));
     if (p.seeks_sight) CapFirstSpeed(own.stay, SightSeekingCap(s, settings_), kSightSeekingCapId);
   }

@@ -16,16 +16,21 @@ std::optional<formulation::Instance> PassProblemWithSight(Situation s, double si
 
 namespace {
 
-// Whether the pass problem of `s` with sight `sight` has a plan; counts the solve.
-bool PassFeasibleWithSight(const Situation& s, double sight, const ControlSettings& settings, const CavSettings& cav,
-                           solvers::Backend& backend, int& solves) {
-  const std::optional<formulation::Instance> pass = PassProblemWithSight(s, sight, settings, cav);
-  if (!pass) return false;
+// Whether `pass` has a plan; counts the solve.
+bool SolvesWithPlan(const formulation::Instance& pass, const ControlSettings& settings, solvers::Backend& backend,
+             int& solves) {
   solvers::SolveOptions options;
   options.time_limit_ms = settings.time_limit_ms;
   ++solves;
-  const solvers::Solution solution = backend.Solve(*pass, options);
+  const solvers::Solution solution = backend.Solve(pass, options);
   return solvers::HasPlan(solution.status) && !solution.plan.u.empty();
+}
+
+// Whether the pass problem of `s` with sight `sight` has a plan (none: false).
+bool PassFeasibleWithSight(const Situation& s, double sight, const ControlSettings& settings, const CavSettings& cav,
+                           solvers::Backend& backend, int& solves) {
+  const std::optional<formulation::Instance> pass = PassProblemWithSight(s, sight, settings, cav);
+  return pass && SolvesWithPlan(*pass, settings, backend, solves);
 }
 
 // `s` without its known opposite-direction vehicles in the oncoming lane (selected and instance
@@ -47,16 +52,15 @@ Situation WithoutOncomingTraffic(const Situation& s) {
 
 }  // namespace
 
-double RoadAhead(const Situation& s) { return s.frame.road_length - s.frame.S(s.ego.x); }
-
 std::optional<NeededSight> MeasureNeededSight(const Situation& situation, const ControlSettings& settings,
                                               const CavSettings& cav, solvers::Backend& backend, double resolution) {
   if (situation.instance.ego.lane != formulation::kOwnLane || !BehindSlowerLeader(situation)) return std::nullopt;
   const Situation& s = situation;
-  const double road_end = RoadAhead(s);
+  const double road_end = s.frame.ToRoadEnd(s.ego.x);
+  const std::optional<formulation::Instance> seeing_all = PassProblemWithSight(s, road_end, settings, cav);
+  if (!seeing_all) return std::nullopt;
   NeededSight out;
-  if (!PassProblemWithSight(s, road_end, settings, cav)) return std::nullopt;
-  if (!(road_end > 0) || !PassFeasibleWithSight(s, road_end, settings, cav, backend, out.solves)) {
+  if (!(road_end > 0) || !SolvesWithPlan(*seeing_all, settings, backend, out.solves)) {
     out.sight = std::numeric_limits<double>::infinity();
     const bool free = PassFeasibleWithSight(WithoutOncomingTraffic(s), road_end, settings, cav, backend, out.solves);
     out.blocked = free ? PassBlock::kOncoming : PassBlock::kOwnLane;

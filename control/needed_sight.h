@@ -32,9 +32,6 @@ struct NeededSight {
 std::optional<formulation::Instance> PassProblemWithSight(Situation situation, double sight,
                                                           const ControlSettings& settings, const CavSettings& cav);
 
-// The distance from the ego to the road end in its direction, m.
-double RoadAhead(const Situation& situation);
-
 // nullopt when the situation has no pass problem (no slower leader, the ego yields, or it is in
 // the oncoming lane). Blocked when the pass problem is infeasible or unsolved even at S = D (a
 // backend that proves nothing counts as infeasible); then solved once more without the known

@@ -101,7 +101,7 @@ Perception::Knowledge Perception::Know(const VehicleState& cav, double time) {
     for (const auto& [id, t] : global_.tracks())
       if (id != cav.id) k.tracks.push_back(t);
     // Everything on the road is known; what enters at the road end is not, yet.
-    k.oncoming_sight = k.fast_sight = road_length_ - Frame{cav.dir, road_length_}.S(cav.x);
+    k.oncoming_sight = k.fast_sight = Frame{cav.dir, road_length_}.ToRoadEnd(cav.x);
     return k;  // (own_lane_sight stays unlimited: every vehicle is known)
   }
   // Own tracks: observed now, or remembered through an occlusion of at most track_timeout.

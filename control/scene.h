@@ -37,6 +37,8 @@ struct Frame {
 
   double S(double x) const { return dir == kForward ? x : road_length - x; }
   double X(double s) const { return dir == kForward ? s : road_length - s; }
+  // The road left ahead of x in this frame's direction, m.
+  double ToRoadEnd(double x) const { return road_length - S(x); }
   // Lane of a vehicle in this frame: 0 when it is in the frame owner's direction lane.
   int Lane(const VehicleState& v) const { return PhysicalLane(v) == dir ? 0 : 1; }
   // The reference point handed to the MI-MPC: the vehicle's forward-most point in this

@@ -58,6 +58,15 @@ struct ChoiceNames<control::PassOutcome> {
 };
 
 template <>
+struct ChoiceNames<control::PassBlock> {
+  static constexpr std::array<ChoiceOption<control::PassBlock>, 3> options{{
+      {control::PassBlock::kNone, "", "not sampled, or a sight would let the pass start"},
+      {control::PassBlock::kOncoming, "oncoming", "the known oncoming vehicles block the pass (feasible without them)"},
+      {control::PassBlock::kOwnLane, "own_lane", "the own lane blocks it (the queue, the gaps to return into, the horizon)"},
+  }};
+};
+
+template <>
 struct ChoiceNames<control::PassRule> {
   static constexpr std::array<ChoiceOption<control::PassRule>, 2> options{{
       {control::PassRule::kComplete, "complete",

@@ -18,12 +18,6 @@ std::string ShieldText(const control::ShieldOutcome& o) {
   return o.speed_capped ? "speed" : o.change_vetoed ? "lane" : "";
 }
 
-// "" (not sampled, or a sight would do), "oncoming" or "own_lane": what blocks a sampled pass.
-std::string BlockText(const std::optional<control::NeededSight>& need) {
-  if (!need || need->blocked == control::PassBlock::kNone) return "";
-  return need->blocked == control::PassBlock::kOncoming ? "oncoming" : "own_lane";
-}
-
 }  // namespace
 
 RunOutputs::RunOutputs(const std::filesystem::path& out, std::filesystem::path dump_dir, int dump_every,
@@ -66,7 +60,7 @@ void RunOutputs::Solve(double time, const control::VehicleState& cav, const std:
                io::CsvNumber(control::PeriodSolveMs(d)), io::CsvNumber(control::PeriodCpuMs(d)),
                std::isfinite(sight) ? io::CsvNumber(sight) : "", std::string(config::ToString(d.pass)),
                !sight_needed ? "" : std::isfinite(sight_needed->sight) ? io::CsvNumber(sight_needed->sight) : "inf",
-               BlockText(sight_needed)});
+               std::string(config::ToString(sight_needed ? sight_needed->blocked : control::PassBlock::kNone))});
 }
 
 void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_view problem,
