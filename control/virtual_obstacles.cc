@@ -16,13 +16,6 @@ formulation::Vehicle InertWall(const formulation::Instance& in, int lane, const 
   return w;
 }
 
-// D(j) != lane for first <= j <= last: a body of `lane` centred on the ego's position.
-void CloseLane(formulation::Instance& in, int lane, int first, int last, const std::string& id) {
-  formulation::Vehicle w = InertWall(in, lane, id);
-  for (int j = std::max(1, first); j <= last && j <= in.horizon; ++j) w.s[j] = in.ego.s;
-  in.vehicles.push_back(std::move(w));
-}
-
 }  // namespace
 
 int FirstPresentStep(const formulation::Instance& in, const formulation::Vehicle& v) {
@@ -38,11 +31,9 @@ int LastPresentStep(const formulation::Instance& in, const formulation::Vehicle&
 }
 
 void CloseOncomingLane(formulation::Instance& in, int first, int last, const std::string& id) {
-  CloseLane(in, formulation::kOncomingLane, first, last, id);
-}
-
-void CloseOwnLane(formulation::Instance& in, int first, int last, const std::string& id) {
-  CloseLane(in, formulation::kOwnLane, first, last, id);
+  formulation::Vehicle w = InertWall(in, formulation::kOncomingLane, id);
+  for (int j = std::max(1, first); j <= last && j <= in.horizon; ++j) w.s[j] = in.ego.s;
+  in.vehicles.push_back(std::move(w));
 }
 
 void ForbidOwnLaneBehind(formulation::Instance& in, int step, double front, const std::string& id) {

@@ -28,8 +28,6 @@ int LastPresentStep(const formulation::Instance& instance, const formulation::Ve
 
 // D(j) = 0 for first <= j <= last: an oncoming-lane body centred on the ego's position.
 void CloseOncomingLane(formulation::Instance& instance, int first, int last, const std::string& id);
-// D(j) = 1 for first <= j <= last: the same body in the own lane.
-void CloseOwnLane(formulation::Instance& instance, int first, int last, const std::string& id);
 
 // At `step`, in the own lane, s(step) >= front: an own-lane body whose forbidden interval
 // (ŝw - W - M0, ŝw + W + M0) ends at `front`, i.e. ŝw = front - W - M0. With the row of a
