@@ -103,8 +103,7 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& s, const ControlSettings& set
   out.shrunk_rows = ShrinkOwnLaneMargins(own, StayAndBrakePlan(own, settings.stay_decel));
   const int H = own.horizon;
   const Selected* leader = OwnLaneLeader(s);
-  out.yielded = leader && OvertakerComing(s);
-  if (leader && !out.yielded) {
+  if (leader && !OvertakerComing(s)) {
     const int index = static_cast<int>(leader - s.selected.data());
     formulation::Instance pass = own;
     CloseOncomingLane(pass, H, H, kReturnWallId);

@@ -50,8 +50,7 @@ inline constexpr const char* kSightSeekingCapId = "sight_seeking_cap";
 struct OwnLaneProblems {
   formulation::Instance stay;
   std::optional<formulation::Instance> pass;  // none without a same-direction own-lane leader, or
-                                              // while an overtaker comes towards the ego
-  bool yielded = false;                        // no pass problem because an overtaker comes (OvertakerComing)
+                                              // while an overtaker comes towards the ego (it yields)
   int shrunk_rows = 0;                         // own-lane rows moved by ShrinkOwnLaneMargins
 };
 
