@@ -41,8 +41,9 @@ test-unit: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -L unit -j $(JOBS)
 
 # Realistic one-line bugs, one at a time in a copy under build-mutants/: each must fail `ctest -L unit`.
+# MUTANTS="a b" runs some, MUTANTS_FILE=path runs one's own (scripts/mutants_file.py).
 mutants: deps
-	@JOBS=$(JOBS) bash scripts/mutants.sh
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" bash scripts/mutants.sh
 
 # The unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test).
 test-sanitize: deps

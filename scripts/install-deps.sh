@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  git                    # make mutants (the copy of the tree: git ls-files); commit ids in bench and reproduce logs
   clang libclang-rt-14-dev  # clang 14 + its sanitizer and libFuzzer runtimes: make test-sanitize, make fuzz
   llvm                   # llvm-symbolizer: file:line in sanitizer and fuzzer reports
   libeigen3-dev          # dense linear algebra: QP solver, problem data
@@ -29,6 +30,7 @@ packages=(
   python3-pytest         # its tests (tests/python, run by make test)
   ccache                 # make mutants: a compiler cache across the mutant builds (without it they are only slower)
   parallel               # GNU parallel: `overtake sweep --executor parallel`, here or over ssh
+  openssh-server         # sshd: the ssh test runs a sweep through GNU parallel over ssh to 127.0.0.1
   slurm-wlm munge        # Slurm (sbatch) and its authentication: `--executor slurm --submit`, the slurm test
 )
 

@@ -5,8 +5,17 @@
 # does not apply or build), 0 when every mutant is killed.
 #
 #   scripts/mutants.sh [WORK_DIR]        default build-mutants/ (a copy in src/, its build in src/build/)
-#   MUTANTS="abs-accel-margin keep-worse-polish" scripts/mutants.sh    only these
+#   MUTANTS="abs-accel-margin keep-worse-polish" scripts/mutants.sh    only these (a name no
+#                                        mutant has is an error)
+#   MUTANTS_FILE=my-mutants.txt scripts/mutants.sh    the mutants of that file instead of the list
+#                                        below (format in scripts/mutants_file.py: blocks of
+#                                        `name:`, `file:`, `from:`, `to:` lines, the values
+#                                        verbatim code text; a malformed entry stops the run
+#                                        before any build, naming FILE:LINE)
 #   JOBS=2 scripts/mutants.sh            build and test parallelism (default: nproc)
+#   CMAKE_FLAGS="-DOVERTAKE_WERROR=ON" scripts/mutants.sh    extra flags for the copy's configure
+#                                        (`make mutants` passes its CMAKE_FLAGS): the same flags
+#                                        as the checkout's build give ccache hits on its objects
 #
 # The source tree is never written: the copy (tracked files of the working tree, mtimes kept)
 # is refreshed at the start of every run, and a mutated file is restored in the copy on any
@@ -20,6 +29,7 @@ WORK=$(realpath -m "${1:-$ROOT/build-mutants}")
 SRC="$WORK/src"
 BUILD="$SRC/build"  # the layout of a checkout's build/, so that ccache hits across worktrees
 JOBS=${JOBS:-$(nproc)}
+# For a copy configured before cmake/ccache.cmake, whose launcher is a plain `ccache`.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$ROOT")}
 
 # --- The mutants: name, file, exact text, replacement -------------------------------------
@@ -61,6 +71,22 @@ mutant follower-gap-no-tau-term control/safe_distance.cc \
   '(reach * reach - tb * tb - v_leader' '(reach * reach - v_leader'
 mutant shield-one-lane-in-change control/safety_shield.cc \
   'if (target_lane != lane) keep_stopping_distance(GapsIn(s, lane));' ''
+
+# A mutants file replaces the list above.
+if [[ -n "${MUTANTS_FILE:-}" ]]; then
+  parsed=$(mktemp)
+  python3 "$ROOT/scripts/mutants_file.py" "$MUTANTS_FILE" "$ROOT" >"$parsed" || { rm -f "$parsed"; exit 2; }
+  NAMES=() FILES=() FROMS=() TOS=()
+  while IFS= read -r -d '' n && IFS= read -r -d '' f && IFS= read -r -d '' a && IFS= read -r -d '' b; do
+    mutant "$n" "$f" "$a" "$b"
+  done <"$parsed"
+  rm -f "$parsed"
+  echo "mutants: ${#NAMES[@]} from $MUTANTS_FILE"
+fi
+# A name in MUTANTS that no mutant has would otherwise run nothing and pass.
+for want in ${MUTANTS:-}; do
+  [[ " ${NAMES[*]} " == *" $want "* ]] || { echo "mutants: no mutant named $want (MUTANTS)" >&2; exit 2; }
+done
 
 # --- Machinery ----------------------------------------------------------------------------
 CURRENT=""  # the copy's file currently mutated (relative path), restored on any exit
@@ -114,14 +140,12 @@ if [[ -f "$MARK" ]]; then
   touch "$SRC/$left"
   rm -f "$MARK" "$SRC/$left.unmutated"
 fi
-# ccache when the machine has it (scripts/install-deps.sh installs it; a build without it is
-# only slower).
-launcher=()
-if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-if [[ ! -f "$BUILD/CMakeCache.txt" ]]; then
-  cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=OFF \
-    "${launcher[@]}" >"$WORK/configure.log" 2>&1
-fi
+# The copy compiles through ccache when the machine has it (cmake/ccache.cmake, base_dir the
+# tree), so that its first build hits the checkout's objects. Configured on every run, so that
+# CMAKE_FLAGS apply to a copy configured before.
+# shellcheck disable=SC2086  # CMAKE_FLAGS is a list of flags, split at spaces as in the Makefile
+cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=OFF ${CMAKE_FLAGS:-} \
+  >"$WORK/configure.log" 2>&1 || { echo "mutants: the copy does not configure ($WORK/configure.log)"; exit 2; }
 echo "mutants: baseline build and unit suite in $WORK"
 build || { echo "mutants: the unmutated tree does not build ($WORK/build.log)"; exit 2; }
 if ! failed=$(unit_tests); then
