@@ -63,8 +63,10 @@ bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
 
 # The paper's figures at full size (flow and penetration sweeps, 5 seeds, 1 h runs; resumable).
+# REPRODUCE_FLOW / REPRODUCE_PENETRATION name other sweep files (the CI smoke's: README, "Tests").
+REPRODUCE_OUT ?= out/reproduce
 reproduce: build
-	@bash scripts/reproduce.sh $(BUILD_DIR)
+	@bash scripts/reproduce.sh $(BUILD_DIR) $(REPRODUCE_OUT)
 
 clean:
 	@rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR)
