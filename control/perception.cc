@@ -1,9 +1,10 @@
 #include "control/perception.h"
 
-#include "control/relay.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "control/relay.h"
+#include "formulation/time_grid.h"
 
 namespace overtake::control {
 
@@ -31,7 +32,7 @@ namespace {
 ChannelSettings MakeChannel(const CavSettings& s, double period) {
   ChannelSettings c;
   c.range = s.comm_range;
-  c.delay_periods = static_cast<int>(std::lround(s.v2v_delay / period));
+  c.delay_periods = static_cast<int>(formulation::WholePeriods(s.v2v_delay, period));
   c.loss = s.v2v_loss;
   return c;
 }
@@ -79,7 +80,7 @@ void Perception::Sense(double time, const Scene& scene) {
       // Relaying: what it received in the previous period (relay.h).
       auto at = last_received_at_.find(cav.id);
       if (settings_.relay_hops > 0 && at != last_received_at_.end()) {
-        m.relays_last_period = std::abs(at->second - (time - period_)) < 1e-6;
+        m.relays_last_period = formulation::WholePeriods(time - at->second, period_) == 1;
         m.relayed = ToRelay(last_received_[cav.id], settings_.relay_hops);
       }
       messages.push_back(std::move(m));
@@ -158,7 +159,7 @@ const std::vector<Coverage>& Perception::Remember(const VehicleState& cav, const
   const double memory_s = settings_.cover_memory;
   memory.erase(std::remove_if(memory.begin(), memory.end(),
                               [&](const Coverage& c) {
-                                return time - c.time > memory_s + 1e-9 ||
+                                return !formulation::AtOrBefore(time - c.time, memory_s) ||
                                        (c.lane != cav.dir && c.to_x - c.from_x <= speed * std::max(0.0, time - c.time));
                               }),
                memory.end());

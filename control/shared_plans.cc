@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/prediction.h"
+#include "formulation/time_grid.h"
 
 namespace overtake::control {
 
@@ -31,7 +32,7 @@ SharedPlan EncodePlan(const VehicleState& cav, const std::vector<double>& u, con
 }
 
 SharedPlan PlanAt(const SharedPlan& plan, double now) {
-  const int k = static_cast<int>(std::lround((now - plan.time) / plan.dt));
+  const int k = static_cast<int>(formulation::WholePeriods(now - plan.time, plan.dt));
   if (plan.Retracted() || k <= 0) return plan;
   SharedPlan out = plan;
   out.time = plan.time + k * plan.dt;
@@ -46,7 +47,7 @@ SharedPlan PlanAt(const SharedPlan& plan, double now) {
 }
 
 bool Usable(const SharedPlan& plan, double now, double max_age) {
-  return !plan.Retracted() && now - plan.time <= max_age + 1e-9;
+  return !plan.Retracted() && formulation::AtOrBefore(now - plan.time, max_age);
 }
 
 void PlanChannel::Post(SharedPlan plan) {
@@ -61,12 +62,11 @@ void PlanChannel::Post(SharedPlan plan) {
 std::map<std::string, SharedPlan> PlanChannel::Deliver(const std::string& receiver, double receiver_x, double now,
                                                        double max_age) {
   Inbox& inbox = inboxes_[receiver];
-  const double arrived_by = now - settings_.delay_periods * period_ + 1e-9;
   std::bernoulli_distribution lost(settings_.loss);
   for (const auto& [sender, sent] : sent_) {
     if (sender == receiver) continue;
     // The newest plan that has arrived by now.
-    auto it = std::find_if(sent.rbegin(), sent.rend(), [&](const SharedPlan& p) { return p.time <= arrived_by; });
+    auto it = std::find_if(sent.rbegin(), sent.rend(), [&](const SharedPlan& p) { return formulation::WholePeriods(now - p.time, period_) >= settings_.delay_periods; });
     if (it == sent.rend()) continue;
     auto tried = inbox.tried.find(sender);
     if (tried != inbox.tried.end() && tried->second >= it->time) continue;  // offered before

@@ -1,5 +1,7 @@
 #include "control/tracks.h"
 
+#include "formulation/time_grid.h"
+
 namespace overtake::control {
 
 void TrackStore::Observe(double time, const VehicleState& v, int memory) {
@@ -12,7 +14,7 @@ void TrackStore::Observe(double time, const VehicleState& v, int memory) {
 
 void TrackStore::Expire(double now, double timeout) {
   for (auto it = tracks_.begin(); it != tracks_.end();) {
-    if (it->second.time < now - timeout - 1e-9) it = tracks_.erase(it);
+    if (!formulation::AtOrBefore(now - it->second.time, timeout)) it = tracks_.erase(it);
     else ++it;
   }
 }
@@ -20,7 +22,7 @@ void TrackStore::Expire(double now, double timeout) {
 std::vector<Track> TrackStore::ObservedAt(double time) const {
   std::vector<Track> out;
   for (const auto& [id, t] : tracks_)
-    if (t.time >= time - 1e-9) out.push_back(t);
+    if (formulation::AtOrBefore(time, t.time)) out.push_back(t);
   return out;
 }
 

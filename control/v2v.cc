@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "formulation/time_grid.h"
+
 namespace overtake::control {
 
 Track AgedTo(const Track& track, double now) {
@@ -20,7 +22,7 @@ std::vector<Track> MergeKnown(const std::string& ego_id, const std::vector<Track
       const std::string& id = t.state.id;
       if (id == ego_id) continue;
       auto it = best.find(id);
-      if (it == best.end() || t.time > it->second.time + 1e-9) best[id] = t;
+      if (it == best.end() || !formulation::AtOrBefore(t.time, it->second.time)) best[id] = t;
     }
   }
   std::vector<Track> out;

@@ -1,11 +1,13 @@
 #include "sim/attempt_outcomes.h"
 
+#include "formulation/time_grid.h"
+
 namespace overtake::sim {
 
 AttemptOutcomes SummarizeAttempts(const std::vector<Attempt>& attempts, double measured_from, double short_abort_s) {
   AttemptOutcomes o;
   for (const Attempt& a : attempts) {
-    if (a.start < measured_from - 1e-9 || a.outcome == "open") continue;
+    if (!formulation::AtOrBefore(measured_from, a.start) || a.outcome == "open") continue;
     ++o.attempts;
     if (a.outcome == "success") {
       ++o.passed;

@@ -9,6 +9,7 @@
 
 #include "control/instance_builder.h"
 #include "control/selection.h"
+#include "formulation/time_grid.h"
 
 namespace overtake::sim {
 namespace {
@@ -35,10 +36,10 @@ ClosedLoop::ClosedLoop(const SimulationSettings& settings, std::unique_ptr<solve
       world_(world),
       outputs_(outputs),
       progress_(progress),
-      period_steps_(static_cast<int>(std::lround(settings.control.period / settings.run.step))),
-      total_steps_(std::lround(settings.run.duration / settings.run.step)),
+      period_steps_(static_cast<int>(formulation::WholePeriods(settings.control.period, settings.run.step))),
+      total_steps_(formulation::WholePeriods(settings.run.duration, settings.run.step)),
       trajectory_every_(settings.run.trajectory_interval > 0
-                            ? std::max(1L, std::lround(settings.run.trajectory_interval / settings.run.step))
+                            ? std::max(1L, formulation::WholePeriods(settings.run.trajectory_interval, settings.run.step))
                             : 0),
       demand_(settings.traffic, settings.run.step, settings.run.seed),
       perception_(settings.cav, settings.road.length, settings.road.lane_width, settings.control.period,
@@ -58,7 +59,7 @@ void ClosedLoop::Run() {
   for (const Insertion& in : ParseScenario(settings_.traffic.scenario)) world_.Insert(in);
   scene_ = world_.ReadScene();
   for (long k = 0; k < total_steps_; ++k) {
-    if (k % period_steps_ == 0 && control::IsMpcMode(settings_.cav.mode)) ControlPeriod(k * settings_.run.step);
+    if (k % period_steps_ == 0 && control::IsMpcMode(settings_.cav.mode)) ControlPeriod(formulation::StepTime(k, settings_.run.step));
     Step(k);
   }
   events_.Finish(settings_.run.duration);
@@ -115,7 +116,7 @@ nlohmann::json ClosedLoop::FaultsJson() const {
   nlohmann::json j = FaultCountsJson(faults_.counts());
   j["v2v_tracks"] = LinkJson(perception_.track_links());
   j["v2v_plans"] = LinkJson(perception_.plan_links());
-  j["v2v_delay_periods"] = std::lround(settings_.cav.v2v_delay / settings_.control.period);
+  j["v2v_delay_periods"] = formulation::WholePeriods(settings_.cav.v2v_delay, settings_.control.period);
   return j;
 }
 
@@ -172,7 +173,7 @@ void ClosedLoop::Step(long k) {
   for (auto& [id, ramp] : ramps_) world_.SetSpeed(id, ramp.Next());
   for (const Insertion& in : demand_.Step()) world_.Insert(in);
   world_.Step();
-  const double now = (k + 1) * settings_.run.step;
+  const double now = formulation::StepTime(k + 1, settings_.run.step);
   previous_ = std::move(scene_);
   scene_ = world_.ReadScene();
   Record(k, now);

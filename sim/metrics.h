@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/collisions.h"
+#include "formulation/time_grid.h"
 #include "sim/events.h"
 #include "control/controller.h"
 #include "control/scene.h"
@@ -30,7 +31,7 @@ class Metrics {
  public:
   Metrics(double warmup, double duration, double step) : warmup_(warmup), duration_(duration), step_(step) {}
 
-  bool Measuring(double time) const { return time >= warmup_ - 1e-9; }
+  bool Measuring(double time) const { return formulation::AtOrBefore(warmup_, time); }
   // Per step: time-mean speeds of CAVs and HDVs and the vehicles seen in the measured window.
   void OnStep(double time, const control::Scene& scene);
   void OnArrived(double time, int dir);

@@ -32,9 +32,12 @@ io::EntryKind ClassifyRunFolderEntry(const std::string& name) {
 }
 
 io::EntryKind ClassifyDumpFolderEntry(const std::string& name) {
-  const bool dumped = name.size() > 14 && name[0] == 't' &&
-                      std::all_of(name.begin() + 1, name.begin() + 8, [](unsigned char c) { return std::isdigit(c); }) &&
-                      name[8] == '_' && name.compare(name.size() - 5, 5, ".json") == 0;
+  // t<8 digits: ms>_..., or t<7 digits: 0.1 s>_... as dumped before the names went to ms.
+  const auto digits_end = std::find_if(name.begin() + std::min<size_t>(name.size(), 1), name.end(),
+                                       [](unsigned char c) { return !std::isdigit(c); });
+  const long digits = digits_end - name.begin() - 1;
+  const bool dumped = name.size() > 14 && name[0] == 't' && (digits == 7 || digits == 8) && *digits_end == '_' &&
+                      name.compare(name.size() - 5, 5, ".json") == 0;
   return dumped ? io::EntryKind::kOwned : io::EntryKind::kForeign;
 }
 

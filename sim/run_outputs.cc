@@ -68,7 +68,8 @@ void RunOutputs::DumpInstance(double time, const std::string& cav, std::string_v
   if (dump_dir_.empty()) return;
   if (dump_count_++ % dump_every_ != 0) return;
   std::ostringstream name;
-  name << "t" << std::setw(7) << std::setfill('0') << std::lround(time * 10) << "_" << cav << "_" << problem << ".json";
+  // The time in ms: distinct for every period of every grid (in 0.1 s, two 0.05 s periods collided).
+  name << "t" << std::setw(8) << std::setfill('0') << std::lround(time * 1000) << "_" << cav << "_" << problem << ".json";
   io::AtomicWriteFile(dump_dir_ / name.str(), formulation::SerializeInstance(instance) + "\n");
 }
 

@@ -29,7 +29,7 @@ class RunOutputs {
              const control::Situation& situation, const control::Decision& decision,
              const std::optional<control::NeededSight>& sight_needed = std::nullopt);
   // Writes `instance`, problem `problem` of `cav` at `time`, every `dump_every`-th call, as
-  // <dump_dir>/t<time in 0.1 s>_<cav>_<problem>.json; nothing without a dump folder.
+  // <dump_dir>/t<time in ms, 8 digits>_<cav>_<problem>.json; nothing without a dump folder.
   void DumpInstance(double time, const std::string& cav, std::string_view problem, const formulation::Instance& instance);
   bool dumping() const { return !dump_dir_.empty(); }
   void Trajectories(double time, const control::Scene& scene);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "formulation/time_grid.h"
+
 namespace overtake::sim {
 namespace {
 
@@ -11,7 +13,7 @@ using control::RearX;
 using control::Scene;
 using control::VehicleState;
 
-constexpr double kEps = 1e-9;           // time comparisons, s
+constexpr double kEps = formulation::kTimeTolerance;  // time comparisons, s (formulation/time_grid.h)
 constexpr double kKeepDeparted = 5.0;   // s a departed CAV's TTC samples are kept for ForAttempt
 
 double Lo(const VehicleState& v) { return std::min(v.x, RearX(v)); }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "config/choice.h"
+#include "formulation/time_grid.h"
 #include "sim/choices.h"
 #include "sim/vehicle_types.h"
 
@@ -21,10 +22,8 @@ bool SimulationSettings::IsValid(std::string* why) const {
   if (!(run.warmup >= 0)) return fail("sim.warmup: must be >= 0");
   if (run.sight_needed_every < 0) return fail("sim.sight_needed_every: must be >= 0 (0: off)");
   if (!(run.step > 0 && run.step <= control.period)) return fail("sim.step: must be in (0, control.period]");
-  {
-    const double r = control.period / run.step;
-    if (std::fabs(r - std::round(r)) > 1e-9) return fail("control.period: must be a multiple of sim.step");
-  }
+  if (!formulation::IsWholePeriods(control.period, run.step))
+    return fail("control.period: must be a multiple of sim.step");
   if (!(traffic.flow >= 0)) return fail("traffic.flow: must be >= 0");
   if (!(traffic.penetration >= 0 && traffic.penetration <= 1)) return fail("traffic.penetration: must be in [0, 1]");
   if (!(traffic.hdv_speed > 0)) return fail("traffic.hdv_speed: must be > 0");

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/number_text.h"
+#include "formulation/time_grid.h"
 
 namespace overtake::sim {
 namespace {
@@ -114,7 +115,7 @@ SsmSummary SummarizeSsm(const std::vector<SsmEncounter>& encounters, double ttc_
   // Qualifying records per unordered pair, as [begin, end] intervals with their type.
   std::map<std::pair<std::string, std::string>, std::vector<const SsmEncounter*>> by_pair;
   for (const SsmEncounter& e : encounters) {
-    if (!e.min_ttc || e.min_ttc_time < measured_from - 1e-9) continue;
+    if (!e.min_ttc || !formulation::AtOrBefore(measured_from, e.min_ttc_time)) continue;
     ++s.records;
     s.min_ttc = std::min(s.min_ttc.value_or(*e.min_ttc), *e.min_ttc);
     if (*e.min_ttc > ttc_threshold) continue;
@@ -185,7 +186,7 @@ int CountEmergencyBrakeEpisodes(const std::vector<SumoEmergencyBrake>& warnings,
     if (!counts(w.vehicle)) continue;
     auto it = last.find(w.vehicle);
     const bool fresh = it == last.end() || w.time - it->second >= episode_gap - 1e-9;
-    if (fresh && w.time >= measured_from - 1e-9) ++episodes;
+    if (fresh && formulation::AtOrBefore(measured_from, w.time)) ++episodes;
     last[w.vehicle] = w.time;
   }
   return episodes;

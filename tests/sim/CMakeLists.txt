@@ -2,6 +2,7 @@
 # safety measures and the readers of SUMO's SSM output),
 # and SUMO integration runs (label sumo).
 overtake_add_test(sim_events_metrics_test SOURCES events_metrics_test.cc event_recount_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
+overtake_add_test(sim_time_grid_test SOURCES time_grid_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 overtake_add_test(sim_safety_measures_test SOURCES safety_measures_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)
 # The SUMO options of a run, sim.sumo_outputs and run.sumocfg, without SUMO.
 overtake_add_test(sim_sumo_options_test SOURCES sumo_options_test.cc LIBS overtake::sim_core LABELS unit TIMEOUT 60)

@@ -2,6 +2,7 @@
 // so that every assertion on the plan run has its measured contrast.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <string>
@@ -122,6 +123,55 @@ TEST(PlanSharingScenes, CompatiblePlansPassSideBySide) {
     for (const auto& e : Events(on ? "head_on_270_plans" : "head_on_270_regression"))
       last_start[on] = std::max(last_start[on], std::stod(e.at("start_s")));
   EXPECT_LT(last_start[1] + 10.0, last_start[0]);  // the second pass starts more than 10 s sooner
+}
+
+// 3. The braking-leader scene of 1 on a grid that is not exact in binary: Ts = 0.3 s of 0.1 s
+// steps, a 16-step horizon, plans and tracks 0.6 s (two periods) late. Every CAV decides at
+// every multiple of 0.3 s, written as its decimal; the delay is two whole periods, so the
+// follower, braking on the leader's plan, brakes exactly two periods later than without delay.
+// Measured: the leader brakes at 9.9 s; the follower on regression at 11.1 s with or without
+// delay (it senses the leader itself), on plans at 10.8 s without delay and 11.4 s with it.
+// (tests/control/time_grid_test.cc checks each age, delay and timeout on such grids exactly.)
+TEST(PlanSharingScenes, DelayedPlansOnAThreeTenthsGrid) {
+  const std::vector<std::string> entries = {Hdv("ab", 700, 0), Cav(400, 20), Cav(360, 20)};
+  struct Variant {
+    std::string name;
+    bool plans;
+    std::string delay;
+  };
+  const std::vector<Variant> variants = {
+      {"grid_0.3_regression_late", false, "0.6"}, {"grid_0.3_plans", true, "0"}, {"grid_0.3_plans_late", true, "0.6"}};
+  std::map<std::string, std::map<std::string, double>> first;
+  for (const Variant& v : variants) {
+    const nlohmann::json m =
+        Simulate(v.name, SceneSets(entries, 30,
+                                   {"control.selection.own_leaders=1", Plans(v.plans), "control.period=0.3",
+                                    "control.horizon=16", "cav.v2v_delay=" + v.delay}));
+    ASSERT_FALSE(m.empty());
+    EXPECT_EQ(m["cav_collisions"], 0) << v.name << m["collisions"].dump();
+    EXPECT_EQ(m["fallbacks"], 0) << v.name;
+    EXPECT_EQ(m["faults"]["v2v_delay_periods"], v.delay == "0" ? 0 : 2) << v.name;
+    EXPECT_EQ(m["cav_predictions"]["plan"].get<int>() > 0, v.plans) << v.name;
+    std::map<std::string, std::vector<double>> times;
+    for (const auto& r : ReadCsv(TempRoot() / v.name / "solves.csv"))
+      times[r.at("vehicle")].push_back(std::stod(r.at("time_s")));
+    ASSERT_EQ(times.size(), 2u) << v.name;
+    for (const auto& [cav, t] : times) {
+      // Periods 1..99 (the CAVs are on the road from the first step on), each as its decimal.
+      ASSERT_EQ(t.size(), 99u) << v.name << " " << cav;
+      for (size_t n = 0; n < t.size(); ++n) {
+        char text[16];
+        std::snprintf(text, sizeof text, "%.1f", 0.3 * static_cast<double>(n + 1));
+        EXPECT_EQ(t[n], std::stod(text)) << v.name << " " << cav << " " << n;
+      }
+    }
+    first[v.name] = FirstBraking(v.name);
+    ASSERT_EQ(first[v.name].size(), 2u) << v.name << ": both CAVs brake";
+  }
+  const std::string leader = "cav.ab.s1", follower = "cav.ab.s2";
+  for (const Variant& v : variants) EXPECT_DOUBLE_EQ(first[v.name].at(leader), first["grid_0.3_plans"].at(leader));
+  EXPECT_NEAR(first["grid_0.3_plans_late"].at(follower), first["grid_0.3_plans"].at(follower) + 0.6, 1e-9);
+  EXPECT_LT(first["grid_0.3_plans"].at(follower), first["grid_0.3_regression_late"].at(follower));
 }
 
 }  // namespace
