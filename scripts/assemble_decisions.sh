@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
   echo
   echo "One short paragraph per non-obvious choice, with the measurement behind it. Measurements"
   echo "are from the project's 2-core development machine unless a paragraph says otherwise."
-  for part in core qp rounding sim experiments benchmarks python; do
+  for part in core qp rounding sim experiments benchmarks python tooling; do
     f="docs/decisions/$part.md"
     [ -f "$f" ] || continue
     echo
