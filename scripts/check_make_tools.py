@@ -69,7 +69,6 @@ def scan_bash(text):
     its text with quotes removed; a word that begins with an expansion starts with '$'."""
     commands, heredocs = [], []
     n = len(text)
-    i = 0
     line = 1
 
     def skip_heredocs(i):
@@ -87,11 +86,8 @@ def scan_bash(text):
                     break
         return i
 
-    def nested(i, closer):
-        """Scans commands from i up to the matching closer; returns the index after it."""
-        return scan(i, closer)
-
     def scan(i, closer, sink=commands):
+        """Scans commands from i up to the matching closer (None: the end); returns the index after it."""
         nonlocal line
         words, word, started = [], [], False
         redirect = False
@@ -178,7 +174,7 @@ def scan_bash(text):
                         continue
                 if i + 1 < n and text[i + 1] == "(":  # process substitution
                     end_word()
-                    i = nested(i + 2, ")")
+                    i = scan(i + 2, ")")
                     continue
                 if started and all(ch.isdigit() for ch in word):
                     word, started = [], False  # the fd of 2> ...
@@ -206,7 +202,7 @@ def scan_bash(text):
                     cmd_line = line
                     continue
                 if c == "(":
-                    i = nested(i + 1, ")")
+                    i = scan(i + 1, ")")
                     continue
                 if c == ")" and closer != ")":
                     raise Unsupported(f"line {line}: a ')' without '(' (a `case` pattern?)")
