@@ -3,6 +3,7 @@
 #include "formulation/feasibility.h"
 #include "formulation/reachable_set.h"
 #include "solvers/bnb/disjunctive_search.h"
+#include "solvers/bnb/joint_reach.h"
 #include "solvers/bnb/step_options.h"
 
 namespace overtake::solvers::bnb {
@@ -18,7 +19,8 @@ Solution BnbBackend::SolveValidated(const formulation::Instance& instance, const
     out.message = "no speed profile satisfies (C1)-(C2): v0 + A_min Ts > v_max";
     return out;
   }
-  const StepOptions step_options = ComputeStepOptions(instance, reachable);
+  StepOptions step_options = ComputeStepOptions(instance, reachable);
+  TightenByJointReach(instance, &step_options);
 
   // A feasible warm start (e.g. the previous period's plan, shifted) seeds the pruning.
   const formulation::Plan* incumbent = nullptr;
