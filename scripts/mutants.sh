@@ -12,6 +12,7 @@
 #                                        `name:`, `file:`, `from:`, `to:` lines, the values
 #                                        verbatim code text; a malformed entry stops the run
 #                                        before any build, naming FILE:LINE)
+#   MUTANTS_DRY_RUN=1 scripts/mutants.sh    only check that each mutant applies (no copy, no build)
 #   JOBS=2 scripts/mutants.sh            build and test parallelism (default: nproc)
 #   CMAKE_FLAGS="-DOVERTAKE_WERROR=ON" scripts/mutants.sh    extra flags for the copy's configure
 #                                        (`make mutants` passes its CMAKE_FLAGS): the same flags
@@ -128,6 +129,28 @@ unit_tests() {
 
 selected() { [[ -z "${MUTANTS:-}" ]] || [[ " $MUTANTS " == *" $1 "* ]]; }
 
+# MUTANTS_DRY_RUN=1: only checks that each selected mutant applies to the source tree (its text
+# occurs exactly once in its file), without a copy or a build. The unit suite runs it
+# (mutants_file_test), so that a change that moves a mutant's text is seen at once, not at the
+# next `make mutants`.
+if [[ -n "${MUTANTS_DRY_RUN:-}" ]]; then
+  for i in "${!NAMES[@]}"; do
+    if selected "${NAMES[$i]}"; then printf '%s\0' "${NAMES[$i]}" "${FILES[$i]}" "${FROMS[$i]}"; fi
+  done | python3 -c '
+import sys
+fields = sys.stdin.buffer.read().decode().split("\0")[:-1]
+bad = 0
+for name, path, old in zip(fields[0::3], fields[1::3], fields[2::3]):
+    try:
+        count = open(sys.argv[1] + "/" + path, encoding="utf-8").read().count(old)
+    except OSError as e:
+        count = e.strerror
+    print(f"{name:<28} {path:<36} " + ("applies" if count == 1 else f"NOT APPLIED (expected 1 match, found {count})"))
+    bad |= count != 1
+sys.exit(bad)' "$ROOT"
+  exit
+fi
+
 start=$(date +%s)
 mkdir -p "$SRC"
 # The copy: every tracked file of the working tree (uncommitted edits included), mtimes kept,
@@ -174,7 +197,9 @@ for i in "${!NAMES[@]}"; do
   rows+=("$(printf '%-28s %-36s %-10s %5ss  %s' "$name" "$file" "$result" $(($(date +%s) - t0)) "$killers")")
   echo "${rows[-1]}"
 done
-build || true  # leave the copy's build unmutated
+# The copy's build is left as the last mutant built it: its file is restored and touched, so
+# the next run's baseline build recompiles it (a ccache hit) before anything is tested. A
+# rebuild here would relink every dependent program once more for nothing.
 
 echo
 printf '%-28s %-36s %-10s %6s  %s\n' mutant file result time "killed by"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scripts/mutants_file.py: code text with quotes, spaces and backslashes read verbatim; each
-kind of malformed entry named by FILE:LINE; and scripts/mutants.sh stopping on one (exit 2)
-before it copies or builds anything."""
+kind of malformed entry named by FILE:LINE; scripts/mutants.sh stopping on one (exit 2) before it
+copies or builds anything; and every built-in mutant applying to the tree (MUTANTS_DRY_RUN)."""
 import os
 import pathlib
 import subprocess
@@ -81,6 +81,16 @@ def main():
     run = subprocess.run(script, capture_output=True, text=True,
                          env={**os.environ, "MUTANTS_FILE": good, "MUTANTS": "delete typo"})
     assert run.returncode == 2 and "no mutant named typo" in run.stderr and not work.exists(), run.stderr
+    # Every built-in mutant still applies to the tree (MUTANTS_DRY_RUN: no copy, no build), and a
+    # file's mutant whose text is not in its file is reported as not applied.
+    dry = {**os.environ, "MUTANTS_DRY_RUN": "1"}
+    run = subprocess.run(script, capture_output=True, text=True, env=dry)
+    assert run.returncode == 0 and run.stdout.count(" applies\n") >= 12, run.stdout + run.stderr
+    missing = write("name: gone\nfile: formulation/instance.cc\nfrom: text that is nowhere\nto: x\n")
+    run = subprocess.run(script, capture_output=True, text=True, env={**dry, "MUTANTS_FILE": missing})
+    assert run.returncode == 1 and "gone" in run.stdout and "NOT APPLIED (expected 1 match, found 0)" in run.stdout, \
+        run.stdout + run.stderr
+    assert not work.exists()
     print("mutants_file_test: ok")
 
 
