@@ -20,11 +20,13 @@ constexpr double kPropagationSlack = 1e-7;
 }  // namespace
 
 DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options,
-                                     const SearchLimits& limits, QpPath qp)
+                                     const SearchLimits& limits, QpPath qp, int joint_reach_after_nodes)
     : instance_(instance),
       options_(options),
       limits_(limits),
-      model_(MakeNodeQp(qp, instance, kRowsPerStep * instance.horizon)) {
+      model_(MakeNodeQp(qp, instance, kRowsPerStep * instance.horizon)),
+      joint_(instance, options),
+      joint_reach_after_nodes_(joint_reach_after_nodes) {
   const int horizon = instance.horizon;
   children_.resize(horizon + 1);
   order_.resize(horizon + 1);
@@ -37,6 +39,7 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
     model_->ClearRow(r + 2);
   }
   path_.assign(horizon + 1, -1);
+  joint_own_.assign(horizon + 1, 1);
   lane_weight_.assign(horizon + 1, 0.0);
   lane_top_.assign(horizon + 1, 0.0);
 }
@@ -97,7 +100,8 @@ bool DisjunctiveSearch::Snap(int i, double lo, double hi, double* low, double* h
   return *low <= *high + kPropagationSlack;
 }
 
-bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const {
+bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolygon& from, Bounds* b,
+                               ReachPolygon* reach) {
   const int horizon = instance_.horizon;
   b->low[j] = std::max(b->low[j], option.range_low - kPropagationSlack);
   b->high[j] = std::min(b->high[j], option.range_high + kPropagationSlack);
@@ -115,6 +119,18 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const
   for (int i = j + 1; i <= horizon; ++i)
     if (!tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i]))
       return false;  // no option qualified
+  // Jointly in (s, u) from the node's own states (joint_reach.h): plans below the node have
+  // x(j) in `reach` and x(i) in some X(i, k) within the bounds so far.
+  if (j == 0) {
+    *reach = joint_.Start();
+  } else {
+    joint_.Advance(from, option, b->low[j], b->high[j], reach);
+    if (reach->empty()) return false;
+  }
+  std::fill(joint_own_.begin(), joint_own_.end(), 1);
+  if (j > 0 && joint_reach_after_nodes_ >= 0 && result_.stats.nodes_explored >= joint_reach_after_nodes_ &&
+      !joint_.Propagate(j, *reach, &b->low, &b->high, &joint_own_))
+    return false;
   // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
   // later step's narrow options (the pass problem's place ahead of the leader at H) move the
   // steps before it (beside the leader: forced into the oncoming lane).
@@ -129,7 +145,7 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, Bounds* b) const
   b->forced_after = 0;
   for (int i = j + 1; i <= horizon; ++i) {
     Snap(i, b->low[i], b->high[i], &low, &high, &own_lane);
-    b->forced_after += own_lane ? 0 : 1;
+    b->forced_after += own_lane && joint_own_[i] ? 0 : 1;
   }
   return true;
 }
@@ -223,7 +239,7 @@ SearchResult DisjunctiveSearch::Run(const Deadline& deadline, const formulation:
   root.bounds.low[0] = root.bounds.high[0] = instance_.ego.s;
   // Step 0 is the fixed start: an option spanning every position lets Narrow propagate from it.
   const StepOption start{formulation::kOwnLane, -kInf, kInf, -kInf, kInf, instance_.ego.s, instance_.ego.s};
-  if (!Narrow(0, start, &root.bounds)) return proven_infeasible("the reachable positions leave every option of some step");
+  if (!Narrow(0, start, ReachPolygon{}, &root.bounds, &root.reach)) return proven_infeasible("the reachable positions leave every option of some step");
   SetRows(1, nullptr, root.bounds);
   const NodeQpResult& relaxation = SolveQp(nullptr);
   ++result_.stats.nodes_explored;
@@ -274,7 +290,7 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
     child.option = o;
     Node& c = child.node;
     c.bounds = node.bounds;
-    if (!Narrow(j, option, &c.bounds)) continue;  // no plan below: pruned without a QP
+    if (!Narrow(j, option, node.reach, &c.bounds, &c.reach)) continue;  // no plan below: pruned without a QP
     ++result_.stats.nodes_explored;
     c.lanes_used = node.lanes_used + option.lane;
     // The child's QP optimum is at least the parent's: its lane terms alone may prune it.

@@ -29,6 +29,7 @@
 
 #include "formulation/instance.h"
 #include "formulation/plan.h"
+#include "solvers/bnb/joint_reach.h"
 #include "solvers/bnb/step_options.h"
 #include "solvers/deadline.h"
 #include "solvers/node_qp/node_qp.h"
@@ -54,9 +55,10 @@ struct SearchResult {
 class DisjunctiveSearch {
  public:
   // `limits`: gaps and node limit (the deadline given to Run carries the time limit); `qp`: the
-  // node QP path.
+  // node QP path; `joint_reach_after_nodes`: the joint propagation of Narrow runs once this many
+  // nodes are explored (-1: never; the child's own states are always advanced).
   DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, const SearchLimits& limits,
-                    QpPath qp = QpPath::kAuto);
+                    QpPath qp = QpPath::kAuto, int joint_reach_after_nodes = 0);
 
   // Runs the search; `incumbent` (a feasible plan with its objective) seeds the pruning.
   SearchResult Run(const Deadline& deadline, const formulation::Plan* incumbent, double incumbent_objective);
@@ -74,6 +76,7 @@ class DisjunctiveSearch {
     Eigen::VectorXd x;
     qp::WorkingSet working_set;
     Bounds bounds;
+    ReachPolygon reach;  // states (s, u) of the node's path at its own step (joint_reach.h)
   };
   struct Child {
     int option = 0;
@@ -81,9 +84,10 @@ class DisjunctiveSearch {
   };
 
   void Dive(int depth, const Node& node);
-  // Narrows bounds to `option` at step j and propagates them to steps j+1..H; false when
-  // some step is left without a reachable option.
-  bool Narrow(int j, const StepOption& option, Bounds* bounds) const;
+  // Narrows bounds to `option` at step j and propagates them to steps j+1..H, from the states
+  // `from` of the parent's path at step j - 1 (sets `reach` to the child's at step j; j = 0: the
+  // start, `from` unused); false when some step is left without a reachable option.
+  bool Narrow(int j, const StepOption& option, const ReachPolygon& from, Bounds* bounds, ReachPolygon* reach);
   // The hull [low, high] of step i's options within [lo, hi] (each option's range clipped to
   // it), and whether an own-lane option is among them; false when none is.
   bool Snap(int i, double lo, double hi, double* low, double* high, bool* own_lane) const;
@@ -104,6 +108,9 @@ class DisjunctiveSearch {
   const StepOptions& options_;
   SearchLimits limits_;
   std::unique_ptr<NodeQp> model_;
+  JointReach joint_;
+  int joint_reach_after_nodes_ = 0;
+  std::vector<char> joint_own_;  // per step: an own-lane option is reached (Narrow's workspace)
   std::vector<std::vector<Child>> children_;  // per depth, reused
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
   std::vector<double> lane_weight_, lane_top_;  // per step: λ_j and a_j of LaneTermBound

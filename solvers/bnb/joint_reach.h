@@ -21,12 +21,53 @@
 // union only add points. So an option with an empty X(j, k) holds no such plan and is dropped,
 // and s(j) in option k lies between the least and the largest s of X(j, k), which become its
 // range. Every half-plane is widened by kSlack so that rounding never cuts a plan.
+//
+// The same recursion runs from every node of the search (disjunctive_search.h): from the states
+// X of the node's own path at its step (the path's options instead of the union), over every
+// option of the later steps, clipped to the node's position bounds. Its positions narrow the
+// bounds, a step where no own-lane option is reached is forced (costs γ2), and a step where no
+// option is reached proves the node empty.
 #pragma once
+
+#include <vector>
 
 #include "formulation/instance.h"
 #include "solvers/bnb/step_options.h"
 
 namespace overtake::solvers::bnb {
+
+struct ReachPoint {
+  double s, u;
+};
+// A convex polygon in (s, u), counter-clockwise; 1 or 2 points when degenerate, empty when no state.
+using ReachPolygon = std::vector<ReachPoint>;
+
+class JointReach {
+ public:
+  JointReach(const formulation::Instance& instance, const StepOptions& options);
+
+  // X(0) = {(s0, v0)}.
+  ReachPolygon Start() const;
+  // conv(F X ⊕ W) ∩ O ∩ {lo <= s <= hi}: the states at step j through `option` (O) of the states X at step j - 1.
+  void Advance(const ReachPolygon& from, const StepOption& option, double lo, double hi, ReachPolygon* out);
+  // From the states `from` at step j, X(i, k) for every option k of the steps i = j+1..H, each
+  // clipped to low[i] <= s <= high[i]; narrows low[i], high[i] to the positions reached and sets
+  // own_lane[i] when an own-lane option is reached. False when some step reaches no option.
+  // With `extents`, also the least and largest s of every X(i, k) (low > high: empty, or the
+  // option was not reached) in (*extents)[i][k] for the steps reached.
+  struct Extent {
+    double low, high;
+  };
+  bool Propagate(int j, const ReachPolygon& from, std::vector<double>* low, std::vector<double>* high,
+                 std::vector<char>* own_lane, std::vector<std::vector<Extent>>* extents = nullptr);
+
+ private:
+  const formulation::Instance& instance_;
+  const StepOptions& options_;
+  std::vector<ReachPolygon> previous_, current_, advanced_;  // workspace of Propagate
+  std::vector<ReachPoint> points_;
+  ReachPolygon clipped_, scratch_;
+};
 
 struct JointReachReport {
   int options_dropped = 0;  // options with no reachable state
