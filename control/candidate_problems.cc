@@ -133,6 +133,20 @@ formulation::Instance CommittedProblem(const Situation& s, const ControlSettings
   return committed;
 }
 
+formulation::Instance CompletingProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav,
+                                        int leader) {
+  formulation::Instance completing = CommittedProblem(s, settings, cav);
+  const double relief = 1 - settings.complete_margin_scale;
+  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(completing.vehicles.size()); ++p) {
+    const Selected& c = s.selected[p];
+    if (c.lane != formulation::kOwnLane || c.track.state.dir != s.ego.dir) continue;
+    formulation::Vehicle& v = completing.vehicles[p];
+    for (int j = 1; j <= completing.horizon; ++j) v.s[j] -= relief * completing.DataMargin(p, j);
+  }
+  ForbidOwnLaneBehind(completing, completing.horizon, completing.vehicles[leader].s[completing.horizon], kPassWallId);
+  return completing;
+}
+
 std::optional<formulation::Instance> NominalProblem(const Situation& s, const ControlSettings& settings,
                                                     const CavSettings& cav) {
   Situation probable = s;

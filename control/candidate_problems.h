@@ -29,6 +29,9 @@
 //     committed: the paper's instance with D(H) = 0: a plan back in the own lane (ahead
 //           or behind) within the horizon, with the unseen oncoming vehicle; the paper's
 //           instance itself if there is none.
+//     completing (control.complete_margin_scale < 1, only when the committed plan returns
+//           behind the leader the pass started behind): the committed problem ahead of that
+//           leader at H, with the own-lane margins scaled (CompletingProblem).
 #pragma once
 
 #include <optional>
@@ -61,6 +64,14 @@ OwnLaneProblems OwnLaneProblemsOf(const Situation& situation, const ControlSetti
 // For a CAV in the oncoming lane: the instance with D(H) = 0.
 formulation::Instance CommittedProblem(const Situation& situation, const ControlSettings& settings,
                                        const CavSettings& cav);
+
+// control.complete_margin_scale < 1, in the oncoming lane: the committed problem with the
+// return ahead of the known own-lane vehicles made easier and the return ahead of `leader`
+// (its row in the instance) required: each such vehicle's row moved back by (1 - scale) mp(j),
+// so that ahead of it the ego needs Lp + scale mp(j) and behind it Lp + (2 - scale) mp(j).
+// The oncoming side (the unseen vehicle, the head-on time) is the committed problem's.
+formulation::Instance CompletingProblem(const Situation& situation, const ControlSettings& settings,
+                                        const CavSettings& cav, int leader);
 
 // control.pass_rule = contingency (docs/decisions/sim.md, "Contingency passes"):
 //   nominal: the pass problem (own lane) or the committed problem (oncoming lane) with the

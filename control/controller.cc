@@ -215,7 +215,7 @@ double SightSeekingCap(const Situation& s, const ControlSettings& settings) {
 // at them for fallback stage 0), the chosen solution and what happened to the pass.
 struct Controller::SafePeriod {
   std::optional<OwnLaneProblems> own;
-  std::optional<formulation::Instance> committed, nominal, exit;
+  std::optional<formulation::Instance> committed, nominal, exit, completing;
   Problems problems;
   std::optional<solvers::Solution> chosen;
   PlanKind kind = PlanKind::kNone;
@@ -286,6 +286,7 @@ void Controller::DecideOwnLane(SafePeriod& p, const std::string& cav, const Situ
   if (p.chosen) {
     p.kind = PlanKind::kPass;
     if (p.pass != PassOutcome::kNoSlowerLeader) p.pass = PassOutcome::kApplied;
+    if (const Selected* leader = OwnLaneLeader(s)) pass_leader_[cav] = leader->track.state.id;
   } else if (Planned(stay)) {
     p.chosen = std::move(stay), p.kind = PlanKind::kStay;
   }
@@ -317,6 +318,24 @@ void Controller::DecideOncomingLane(SafePeriod& p, const std::string& cav, const
     }
   }
   solvers::Solution committed = SolveIn(p, cav, "committed", *p.committed);
+  if (settings_.complete_margin_scale < 1 && Planned(committed)) {
+    // An abort (back behind the leader the pass started behind): complete it instead where the
+    // own-lane margins, scaled, allow.
+    const Selected* leader = OwnLaneLeader(s);
+    auto started = pass_leader_.find(cav);
+    if (leader && started != pass_leader_.end() && leader->track.state.id == started->second) {
+      const int index = static_cast<int>(leader - s.selected.data());
+      const double s_end = formulation::EgoPositions(*p.committed, committed.plan.u).back();
+      if (s_end < p.committed->vehicles[index].s.back()) {
+        p.completing = CompletingProblem(s, settings_, cav_, index);
+        solvers::Solution completing = SolveIn(p, cav, "completing", *p.completing);
+        if (Planned(completing)) {
+          p.problems.emplace_back(PlanKind::kCommitted, &*p.completing);
+          committed = std::move(completing);
+        }
+      }
+    }
+  }
   if (Planned(committed)) p.chosen = std::move(committed), p.kind = PlanKind::kCommitted;
 }
 

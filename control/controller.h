@@ -121,6 +121,7 @@ class Controller {
   void Forget(const std::string& cav) {
     previous_.erase(cav);
     oncoming_periods_.erase(cav);
+    pass_leader_.erase(cav);
   }
 
   std::string_view backend_name() const { return backend_->name(); }
@@ -164,6 +165,8 @@ class Controller {
   std::map<std::string, formulation::Plan> previous_;
   // Consecutive decisions each CAV has made in the oncoming lane (control.return_deadline).
   std::map<std::string, int> oncoming_periods_;
+  // The own-lane leader each CAV started its pass behind (control.complete_margin_scale).
+  std::map<std::string, std::string> pass_leader_;
   SolveObserver observer_;
 };
 

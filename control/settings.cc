@@ -47,6 +47,8 @@ bool ControlSettings::IsValid(std::string* why) const {
   if (!(seek_sight_gain > 0)) return Fail(why, "control.seek_sight_gain: must be > 0 (1/s)");
   if (!(head_on_time >= 0)) return Fail(why, "control.head_on_time: must be >= 0");
   if (!(pass_oncoming_accel >= 0)) return Fail(why, "control.pass_oncoming_accel: must be >= 0");
+  if (!(complete_margin_scale > 0 && complete_margin_scale <= 1))
+    return Fail(why, "control.complete_margin_scale: must be in (0, 1] (1: off)");
   if (!(emergency_head_on_s >= 0)) return Fail(why, "control.emergency_head_on_s: must be >= 0");
   if (!(safety.ego_brake > 0 && safety.leader_brake > 0 && safety.follower_decel > 0))
     return Fail(why, "control.safety: ego_brake, leader_brake and follower_decel must be > 0");

@@ -96,6 +96,10 @@ struct ControlSettings {
   double head_on_time = 1.0;         // extra time-to-collision kept to oncoming vehicles in the oncoming lane, s
   double pass_oncoming_accel = 0.5;  // a pass starts with oncoming vehicles closing in this much faster, m/s²
   bool pull_out_cap = true;          // the pass plan keeps the shield's pull-out stopping distance at u(1)
+  // In the oncoming lane, when the committed plan would return behind the leader the pass
+  // started behind (an abort), a completion ahead of it with the own-lane margins scaled by
+  // this is taken instead when feasible (the shield still vets the cut-in); 1: off.
+  double complete_margin_scale = 1.0;
   PassRule pass_rule = PassRule::kComplete;  // complete | contingency
   // In the oncoming lane, first try the committed problem with the return due by the step the
   // pass was planned to end at when it started (entry + H periods, at least step 1); the usual

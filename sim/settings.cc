@@ -124,6 +124,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.pass_oncoming_accel = c.Number("control.pass_oncoming_accel", k.pass_oncoming_accel);
   k.emergency_head_on_s = c.Number("control.emergency_head_on_s", k.emergency_head_on_s);
   k.pull_out_cap = c.Boolean("control.pull_out_cap", k.pull_out_cap);
+  k.complete_margin_scale = c.Number("control.complete_margin_scale", k.complete_margin_scale);
   k.seek_sight = c.Boolean("control.seek_sight", k.seek_sight);
   k.pass_rule = config::ReadChoice(c, "control.pass_rule", k.pass_rule);
   k.return_deadline = c.Boolean("control.return_deadline", k.return_deadline);

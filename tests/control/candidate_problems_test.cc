@@ -147,6 +147,44 @@ TEST(PassProblem, EndsBackInTheOwnLaneAheadOfTheLeader) {
   EXPECT_FALSE(solvers::HasPlan(bnb->Solve(*blind.pass).status));
 }
 
+TEST(CompletingProblem, MovesOwnLaneRowsBackByTheRelievedMarginAndRequiresTheReturnAhead) {
+  std::unique_ptr<solvers::Backend> bnb = solvers::Create("bnb");
+  ControlSettings settings;
+  settings.complete_margin_scale = 0.7;
+  // In the oncoming lane at 17 m/s, its front 1.5 m behind an 18 m/s leader's: over the 10 s
+  // horizon it gains about 19 m on the leader (20 m/s from 0.75 s on), short of the
+  // L + mp(H) = 5 + 14.5 m a return ahead needs, not of the 5 + 0.7 x 14.5 m.
+  Situation s = testing::BehindLeader(17, 18, 1.5, 1000, formulation::kOncomingLane);
+  const VehicleState onc = testing::Veh("onc", kBackward, 1500, 10);
+  s.selected.push_back(Selected{testing::TrackOf(onc, 0), formulation::kOncomingLane, 1500, 1400});
+  formulation::Vehicle q;
+  q.lane = formulation::kOncomingLane;
+  for (int j = 0; j <= 20; ++j) q.s.push_back(1500 - 10 * 0.5 * j), q.v.push_back(10);
+  s.instance.vehicles.push_back(q);
+  const Instance committed = CommittedProblem(s, settings, CavSettings{});
+  const Instance completing = CompletingProblem(s, settings, CavSettings{}, 0);
+  ASSERT_EQ(completing.vehicles.size(), committed.vehicles.size() + 1);  // + the wall ahead of the leader
+  for (int j = 0; j <= 20; ++j) {
+    EXPECT_NEAR(completing.vehicles[0].s[j], committed.vehicles[0].s[j] - (j > 0 ? 0.3 * committed.DataMargin(0, j) : 0), 1e-9);
+    EXPECT_EQ(completing.vehicles[1].s[j], committed.vehicles[1].s[j]) << j;  // the oncoming row as it was
+  }
+  // With the full margins no plan completes the pass (the case the controller asks for this
+  // problem in: the committed plan returns behind the leader).
+  Instance full = committed;
+  ForbidOwnLaneBehind(full, 20, committed.vehicles[0].s[20], kPassWallId);
+  EXPECT_EQ(bnb->Solve(full).status, solvers::Status::kInfeasible);
+  const solvers::Solution behind = bnb->Solve(committed);
+  ASSERT_TRUE(solvers::HasPlan(behind.status));
+  EXPECT_LT(formulation::EgoPositions(committed, behind.plan.u).back(), committed.vehicles[0].s[20]);
+  // With the scaled margins it does: back in the own lane ahead of the leader with at least the
+  // scaled clearance to the real row.
+  const solvers::Solution plan = bnb->Solve(completing);
+  ASSERT_TRUE(solvers::HasPlan(plan.status)) << plan.BriefReport();
+  EXPECT_EQ(plan.plan.lane.back(), formulation::kOwnLane);
+  const std::vector<double> ego = formulation::EgoPositions(completing, plan.plan.u);
+  EXPECT_GE(ego.back(), committed.vehicles[0].s[20] + committed.vehicles[0].length + 0.7 * committed.DataMargin(0, 20) - 1e-6);
+}
+
 TEST(SafeDistance, MaxSafeSpeedKeepsTheStopInvariant) {
   const SafetyModel m;
   for (double gap : {3.0, 10.0, 25.0, 60.0})
