@@ -74,16 +74,18 @@ def main():
 
     # mutants.sh stops on a malformed file, and on a MUTANTS name nobody has, before any copy.
     work = pathlib.Path(SCRATCH.name) / "work"
+    # Not the caller's selection: this test runs inside `make mutants` too, which sets MUTANTS.
+    clean = {k: v for k, v in os.environ.items() if k not in ("MUTANTS", "MUTANTS_FILE", "MUTANTS_DRY_RUN")}
     script = ["bash", str(ROOT / "scripts" / "mutants.sh"), str(work)]
     bad = write("name: a\nfile: formulation/instance.cc\nfrom:\n")
-    run = subprocess.run(script, capture_output=True, text=True, env={**os.environ, "MUTANTS_FILE": bad})
+    run = subprocess.run(script, capture_output=True, text=True, env={**clean, "MUTANTS_FILE": bad})
     assert run.returncode == 2 and f"{bad}:3:" in run.stderr and not work.exists(), run.stderr
     run = subprocess.run(script, capture_output=True, text=True,
-                         env={**os.environ, "MUTANTS_FILE": good, "MUTANTS": "delete typo"})
+                         env={**clean, "MUTANTS_FILE": good, "MUTANTS": "delete typo"})
     assert run.returncode == 2 and "no mutant named typo" in run.stderr and not work.exists(), run.stderr
     # Every built-in mutant still applies to the tree (MUTANTS_DRY_RUN: no copy, no build), and a
     # file's mutant whose text is not in its file is reported as not applied.
-    dry = {**os.environ, "MUTANTS_DRY_RUN": "1"}
+    dry = {**clean, "MUTANTS_DRY_RUN": "1"}
     run = subprocess.run(script, capture_output=True, text=True, env=dry)
     assert run.returncode == 0 and run.stdout.count(" applies\n") >= 12, run.stdout + run.stderr
     missing = write("name: gone\nfile: formulation/instance.cc\nfrom: text that is nowhere\nto: x\n")
