@@ -30,7 +30,7 @@ Solution BnbBackend::SolveValidated(const formulation::Instance& instance, const
     incumbent_objective = formulation::Objective(instance, *incumbent);
   }
 
-  DisjunctiveSearch search(instance, step_options, settings_.limits, settings_.qp, settings_.joint_reach_after_nodes);
+  DisjunctiveSearch search(instance, step_options, settings_.limits, settings_.qp);
   const SearchResult r = search.Run(deadline, incumbent, incumbent_objective);
   out.nodes = r.stats.nodes_explored;
   out.stats = r.stats;

@@ -12,7 +12,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kInheritTolerance = 1e-9;
 // Rows per step after the H rate rows: R0 = s(j) within the node's position bounds (and the
 // chosen option's own-lane gap or interval); R1 = s(j) - f u(j) >= low and
-// R2 = s(j) + f u(j) <= high for an oncoming gap.
+// R2 = s(j) + f u(j) <= high for an oncoming gap, tightened by the option's bounds on s ∓ f u
+// from joint_reach.h (its minus_low, plus_high); at an undecided step R1 and R2 hold the step's
+// bounds on s ∓ f u (the least minus_low and the largest plus_high of its options).
 constexpr int kRowsPerStep = 3;
 // Widening (m) of propagated position bounds, so that rounding never cuts a feasible plan.
 constexpr double kPropagationSlack = 1e-7;
@@ -20,13 +22,12 @@ constexpr double kPropagationSlack = 1e-7;
 }  // namespace
 
 DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options,
-                                     const SearchLimits& limits, QpPath qp, int joint_reach_after_nodes)
+                                     const SearchLimits& limits, QpPath qp)
     : instance_(instance),
       options_(options),
       limits_(limits),
       model_(MakeNodeQp(qp, instance, kRowsPerStep * instance.horizon)),
-      joint_(instance, options),
-      joint_reach_after_nodes_(joint_reach_after_nodes) {
+      joint_(instance, options) {
   const int horizon = instance.horizon;
   children_.resize(horizon + 1);
   order_.resize(horizon + 1);
@@ -35,11 +36,9 @@ DisjunctiveSearch::DisjunctiveSearch(const formulation::Instance& instance, cons
     order_[j].reserve(options_.options[j].size());
     const int r = kRowsPerStep * (j - 1);
     model_->SetPositionRow(r, j, 0.0, -kInf, kInf);
-    model_->ClearRow(r + 1);
-    model_->ClearRow(r + 2);
+    SetUndecidedRows(j);
   }
   path_.assign(horizon + 1, -1);
-  joint_own_.assign(horizon + 1, 1);
   lane_weight_.assign(horizon + 1, 0.0);
   lane_top_.assign(horizon + 1, 0.0);
 }
@@ -119,18 +118,19 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   for (int i = j + 1; i <= horizon; ++i)
     if (!tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i]))
       return false;  // no option qualified
-  // Jointly in (s, u) from the node's own states (joint_reach.h): plans below the node have
-  // x(j) in `reach` and x(i) in some X(i, k) within the bounds so far.
+  // The states (s(j), u(j)) of the node's own path (joint_reach.h): every plan below the node
+  // has x(j) in conv(F X(j-1) ⊕ W) ∩ O(j, option) for the parent's states X(j-1), so an empty
+  // set proves the node empty and its positions bound s(j).
   if (j == 0) {
     *reach = joint_.Start();
   } else {
     joint_.Advance(from, option, b->low[j], b->high[j], reach);
     if (reach->empty()) return false;
+    double low_s = kInf, high_s = -kInf;
+    for (const ReachPoint& p : *reach) low_s = std::min(low_s, p.s), high_s = std::max(high_s, p.s);
+    b->low[j] = std::max(b->low[j], low_s - kPropagationSlack);
+    b->high[j] = std::min(b->high[j], high_s + kPropagationSlack);
   }
-  std::fill(joint_own_.begin(), joint_own_.end(), 1);
-  if (j > 0 && joint_reach_after_nodes_ >= 0 && result_.stats.nodes_explored >= joint_reach_after_nodes_ &&
-      !joint_.Propagate(j, *reach, &b->low, &b->high, &joint_own_))
-    return false;
   // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
   // later step's narrow options (the pass problem's place ahead of the leader at H) move the
   // steps before it (beside the leader: forced into the oncoming lane).
@@ -145,9 +145,22 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   b->forced_after = 0;
   for (int i = j + 1; i <= horizon; ++i) {
     Snap(i, b->low[i], b->high[i], &low, &high, &own_lane);
-    b->forced_after += own_lane && joint_own_[i] ? 0 : 1;
+    b->forced_after += own_lane ? 0 : 1;
   }
   return true;
+}
+
+void DisjunctiveSearch::SetUndecidedRows(int i) {
+  const int r = kRowsPerStep * (i - 1);
+  const double f = options_.ego_speed_factor;
+  if (std::isfinite(options_.minus_low[i]))
+    model_->SetPositionRow(r + 1, i, -f, options_.minus_low[i], kInf);
+  else
+    model_->ClearRow(r + 1);
+  if (std::isfinite(options_.plus_high[i]))
+    model_->SetPositionRow(r + 2, i, f, -kInf, options_.plus_high[i]);
+  else
+    model_->ClearRow(r + 2);
 }
 
 void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b) {
@@ -155,22 +168,23 @@ void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b
   if (option != nullptr) {
     const int r = kRowsPerStep * (j - 1);
     model_->SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
-    if (option->lane == formulation::kOncomingLane) {
-      const double f = options_.ego_speed_factor;
-      model_->SetPositionRow(r + 1, j, -f, option->low, kInf);
-      model_->SetPositionRow(r + 2, j, f, -kInf, option->high);
-    } else {
+    // (C4) of an oncoming option, and the option's own bounds on s ∓ f u (joint_reach.h).
+    const double f = options_.ego_speed_factor;
+    const double minus_low = std::max(option->lane == formulation::kOncomingLane ? option->low : -kInf, option->minus_low);
+    const double plus_high = std::min(option->lane == formulation::kOncomingLane ? option->high : kInf, option->plus_high);
+    if (std::isfinite(minus_low))
+      model_->SetPositionRow(r + 1, j, -f, minus_low, kInf);
+    else
       model_->ClearRow(r + 1);
+    if (std::isfinite(plus_high))
+      model_->SetPositionRow(r + 2, j, f, -kInf, plus_high);
+    else
       model_->ClearRow(r + 2);
-    }
   }
   for (int i = option != nullptr ? j + 1 : std::max(j, 1); i <= horizon; ++i) {
     const int r = kRowsPerStep * (i - 1);
     model_->SetPositionRowBounds(r, b.low[i], b.high[i]);
-    if (option == nullptr && i == j) {
-      model_->ClearRow(r + 1);
-      model_->ClearRow(r + 2);
-    }
+    if (option == nullptr && i == j) SetUndecidedRows(i);
   }
 }
 
@@ -179,8 +193,9 @@ bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds&
   if (s < std::max(option.s_low, b.low[j]) - kInheritTolerance ||
       s > std::min(option.s_high, b.high[j]) + kInheritTolerance)
     return false;
+  const double fu = options_.ego_speed_factor * x(j - 1);
+  if (s - fu < option.minus_low - kInheritTolerance || s + fu > option.plus_high + kInheritTolerance) return false;
   if (option.lane == formulation::kOncomingLane) {
-    const double fu = options_.ego_speed_factor * x(j - 1);
     if (s - fu < option.low - kInheritTolerance || s + fu > option.high + kInheritTolerance) return false;
   }
   for (int i = j + 1; i <= instance_.horizon; ++i) {

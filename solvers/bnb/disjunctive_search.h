@@ -8,8 +8,11 @@
 //   L(j) = min{ x in ∪ options(j) : x >= L(j-1) + advance_min(j) }.
 // (An ego behind a vehicle it cannot pass stays behind it: no convex hull sees that.) A step
 // whose reachable options are all in the oncoming lane is forced, and costs γ2 in every plan.
-// The node's relaxation is the node QP (node_qp.h: dense condensed or sparse states, by the
-// setting `qp`) with its option rows and these bounds, and
+// Each node also carries the states (s(j), u(j)) its own path can reach (joint_reach.h): empty
+// proves it empty, and their positions bound s(j). The node's relaxation is the node QP
+// (node_qp.h: dense condensed or sparse states, by the setting `qp`) with its option rows, these
+// bounds and the bounds on s(j) ∓ f u(j) of joint_reach.h (the chosen option's at the decided
+// steps, the step's at the others), and
 //   bound(node) = QP optimum + constant + γ2 (Σ_{j<=k} D(j) + #{j > k : forced at the node})
 // is a lower bound on every plan below it.
 // Branching is on the earliest undecided step (its options are few, and earlier steps
@@ -55,10 +58,9 @@ struct SearchResult {
 class DisjunctiveSearch {
  public:
   // `limits`: gaps and node limit (the deadline given to Run carries the time limit); `qp`: the
-  // node QP path; `joint_reach_after_nodes`: the joint propagation of Narrow runs once this many
-  // nodes are explored (-1: never; the child's own states are always advanced).
+  // node QP path.
   DisjunctiveSearch(const formulation::Instance& instance, const StepOptions& options, const SearchLimits& limits,
-                    QpPath qp = QpPath::kAuto, int joint_reach_after_nodes = 0);
+                    QpPath qp = QpPath::kAuto);
 
   // Runs the search; `incumbent` (a feasible plan with its objective) seeds the pruning.
   SearchResult Run(const Deadline& deadline, const formulation::Plan* incumbent, double incumbent_objective);
@@ -94,6 +96,8 @@ class DisjunctiveSearch {
   // Rows of a node at depth j: its option rows at step j (when option != nullptr), and
   // the position bounds of steps j..H.
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
+  // Rows R1, R2 of an undecided step i: the step's bounds on s(i) ∓ f u(i).
+  void SetUndecidedRows(int i);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
   // The model's QP from `warm_start` (none: cold), counted in the stats.
   const NodeQpResult& SolveQp(const qp::WorkingSet* warm_start);
@@ -109,8 +113,6 @@ class DisjunctiveSearch {
   SearchLimits limits_;
   std::unique_ptr<NodeQp> model_;
   JointReach joint_;
-  int joint_reach_after_nodes_ = 0;
-  std::vector<char> joint_own_;  // per step: an own-lane option is reached (Narrow's workspace)
   std::vector<std::vector<Child>> children_;  // per depth, reused
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
   std::vector<double> lane_weight_, lane_top_;  // per step: λ_j and a_j of LaneTermBound

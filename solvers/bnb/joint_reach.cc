@@ -176,7 +176,7 @@ bool JointReach::Propagate(int j, const ReachPolygon& from, std::vector<double>*
     std::size_t n_current = 0;
     double new_low = kInf, new_high = -kInf;
     bool own = false;
-    if (extents != nullptr) (*extents)[i].assign(options_.options[i].size(), Extent{kInf, -kInf});
+    if (extents != nullptr) (*extents)[i].assign(options_.options[i].size(), Extent{kInf, -kInf, kInf, -kInf});
     for (std::size_t index = 0; index < options_.options[i].size(); ++index) {
       const StepOption& o = options_.options[i][index];
       if (o.range_low > hi || o.range_high < lo) continue;
@@ -197,7 +197,11 @@ bool JointReach::Propagate(int j, const ReachPolygon& from, std::vector<double>*
         HullInto(&points_, &reach);
       double reach_min = kInf, reach_max = -kInf;
       for (const Point& p : reach) reach_min = std::min(reach_min, p.s), reach_max = std::max(reach_max, p.s);
-      if (extents != nullptr) (*extents)[i][index] = {reach_min, reach_max};
+      if (extents != nullptr) {
+        JointReach::Extent& e = (*extents)[i][index];
+        e = {reach_min, reach_max, kInf, -kInf};
+        for (const Point& p : reach) e.minus_low = std::min(e.minus_low, p.s - f * p.u), e.plus_high = std::max(e.plus_high, p.s + f * p.u);
+      }
       new_low = std::min(new_low, reach_min), new_high = std::max(new_high, reach_max);
       own = own || o.lane == formulation::kOwnLane;
     }
@@ -236,9 +240,16 @@ JointReachReport TightenByJointReach(const formulation::Instance& instance, Step
       if (new_low > o.range_low + 1e-3 || new_high < o.range_high - 1e-3) ++report.ranges_narrowed;
       o.range_low = new_low;
       o.range_high = std::max(new_high, new_low);
+      o.minus_low = std::max(o.minus_low, e.minus_low - kSlack);
+      o.plus_high = std::min(o.plus_high, e.plus_high + kSlack);
       kept.push_back(o);
     }
     step = std::move(kept);
+    options->minus_low[j] = kInf, options->plus_high[j] = -kInf;
+    for (const StepOption& o : step)
+      options->minus_low[j] = std::min(options->minus_low[j], o.minus_low),
+      options->plus_high[j] = std::max(options->plus_high[j], o.plus_high);
+    if (step.empty()) options->minus_low[j] = -kInf, options->plus_high[j] = kInf;
   }
   return report;
 }

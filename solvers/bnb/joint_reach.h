@@ -22,11 +22,14 @@
 // and s(j) in option k lies between the least and the largest s of X(j, k), which become its
 // range. Every half-plane is widened by kSlack so that rounding never cuts a plan.
 //
-// The same recursion runs from every node of the search (disjunctive_search.h): from the states
-// X of the node's own path at its step (the path's options instead of the union), over every
-// option of the later steps, clipped to the node's position bounds. Its positions narrow the
-// bounds, a step where no own-lane option is reached is forced (costs γ2), and a step where no
-// option is reached proves the node empty.
+// Besides the ranges, every option gets the extremes of s(j) - f u(j) and s(j) + f u(j) over
+// X(j, k) (linear functions: their extremes over a polygon are at its vertices), and each step the
+// least and largest of them over its options: the node QP holds them as rows (disjunctive_search.h),
+// so that a plan in the own lane at step j is also held to s(j) + f u(j) <= plus_high, which no
+// position bound says. Every node of the search advances its own path's states by one step
+// (Advance: conv(F X ⊕ W) ∩ O, the chosen option instead of the union): an empty set proves the
+// node empty. Running the whole recursion from every node as well halved the nodes of dense/hard
+// before these rows and saved none after them, at twice the cost of a node (docs/decisions/core.md).
 #pragma once
 
 #include <vector>
@@ -53,10 +56,11 @@ class JointReach {
   // From the states `from` at step j, X(i, k) for every option k of the steps i = j+1..H, each
   // clipped to low[i] <= s <= high[i]; narrows low[i], high[i] to the positions reached and sets
   // own_lane[i] when an own-lane option is reached. False when some step reaches no option.
-  // With `extents`, also the least and largest s of every X(i, k) (low > high: empty, or the
-  // option was not reached) in (*extents)[i][k] for the steps reached.
+  // With `extents`, also the extremes of s and s ± f u over every X(i, k) (low > high: empty,
+  // or the option was not reached) in (*extents)[i][k] for the steps reached.
   struct Extent {
-    double low, high;
+    double low, high;           // least and largest s(i)
+    double minus_low, plus_high;  // least s(i) - f u(i), largest s(i) + f u(i)
   };
   bool Propagate(int j, const ReachPolygon& from, std::vector<double>* low, std::vector<double>* high,
                  std::vector<char>* own_lane, std::vector<std::vector<Extent>>* extents = nullptr);
@@ -74,7 +78,8 @@ struct JointReachReport {
   int ranges_narrowed = 0;  // options whose position range shrank by more than 1 mm
 };
 
-// Drops the unreachable options of every step and narrows the others' ranges to X(j, k).
+// Drops the unreachable options of every step, narrows the others' ranges to X(j, k) and sets
+// their bounds on s(j) ± f u(j) (StepOption::minus_low, plus_high) and the step's.
 JointReachReport TightenByJointReach(const formulation::Instance& instance, StepOptions* options);
 
 }  // namespace overtake::solvers::bnb

@@ -43,6 +43,8 @@ StepOptions ComputeStepOptions(const formulation::Instance& instance, const form
   out.options.resize(horizon + 1);
   out.advance_min.assign(horizon + 1, 0.0);
   out.advance_max.assign(horizon + 1, 0.0);
+  out.minus_low.assign(horizon + 1, -kInf);
+  out.plus_high.assign(horizon + 1, kInf);
   for (int j = 1; j <= horizon; ++j) {
     out.advance_min[j] = reachable.s_min[j] - reachable.s_min[j - 1];
     out.advance_max[j] = reachable.s_max[j] - reachable.s_max[j - 1];

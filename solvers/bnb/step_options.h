@@ -20,6 +20,7 @@
 // Options outside the reachable set of (C1)-(C2) are dropped (they hold no feasible plan).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "formulation/instance.h"
@@ -36,6 +37,10 @@ struct StepOption {
   // Positions s(j) the option allows within the reachable set: [s_low, s_high] for lane 0,
   // [max(s_low, low + f v_min(j)), min(s_high, high - f v_min(j))] for lane 1.
   double range_low = 0.0, range_high = 0.0;
+  // Bounds s(j) - f u(j) >= minus_low and s(j) + f u(j) <= plus_high of every plan through the
+  // option (found by joint_reach.h; infinite until then).
+  double minus_low = -std::numeric_limits<double>::infinity();
+  double plus_high = std::numeric_limits<double>::infinity();
 };
 
 struct StepOptions {
@@ -45,6 +50,9 @@ struct StepOptions {
   // One-step advance bounds s(j) - s(j-1) in [advance_min[j], advance_max[j]]:
   // Ts (v_min(j-1) + v_min(j)) / 2 and Ts (v_max(j-1) + v_max(j)) / 2 of the reachable set.
   std::vector<double> advance_min, advance_max;
+  // Per step, the least minus_low and the largest plus_high of its options: bounds on
+  // s(j) ∓ f u(j) of every plan (infinite until joint_reach.h sets them).
+  std::vector<double> minus_low, plus_high;
 };
 
 StepOptions ComputeStepOptions(const formulation::Instance& instance, const formulation::ReachableSet& reachable);
