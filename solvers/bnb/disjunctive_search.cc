@@ -126,10 +126,16 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   } else {
     joint_.Advance(from, option, b->low[j], b->high[j], reach);
     if (reach->empty()) return false;
-    double low_s = kInf, high_s = -kInf;
-    for (const ReachPoint& p : *reach) low_s = std::min(low_s, p.s), high_s = std::max(high_s, p.s);
+    const double f = options_.ego_speed_factor;
+    double low_s = kInf, high_s = -kInf, minus_low = kInf, plus_high = -kInf;
+    for (const ReachPoint& p : *reach) {
+      low_s = std::min(low_s, p.s), high_s = std::max(high_s, p.s);
+      minus_low = std::min(minus_low, p.s - f * p.u), plus_high = std::max(plus_high, p.s + f * p.u);
+    }
     b->low[j] = std::max(b->low[j], low_s - kPropagationSlack);
     b->high[j] = std::min(b->high[j], high_s + kPropagationSlack);
+    b->minus_low = minus_low - kPropagationSlack;
+    b->plus_high = plus_high + kPropagationSlack;
   }
   // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
   // later step's narrow options (the pass problem's place ahead of the leader at H) move the
@@ -170,8 +176,10 @@ void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b
     model_->SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
     // (C4) of an oncoming option, and the option's own bounds on s ∓ f u (joint_reach.h).
     const double f = options_.ego_speed_factor;
-    const double minus_low = std::max(option->lane == formulation::kOncomingLane ? option->low : -kInf, option->minus_low);
-    const double plus_high = std::min(option->lane == formulation::kOncomingLane ? option->high : kInf, option->plus_high);
+    const double minus_low =
+        std::max({option->lane == formulation::kOncomingLane ? option->low : -kInf, option->minus_low, b.minus_low});
+    const double plus_high =
+        std::min({option->lane == formulation::kOncomingLane ? option->high : kInf, option->plus_high, b.plus_high});
     if (std::isfinite(minus_low))
       model_->SetPositionRow(r + 1, j, -f, minus_low, kInf);
     else
@@ -194,7 +202,9 @@ bool DisjunctiveSearch::Satisfies(int j, const StepOption& option, const Bounds&
       s > std::min(option.s_high, b.high[j]) + kInheritTolerance)
     return false;
   const double fu = options_.ego_speed_factor * x(j - 1);
-  if (s - fu < option.minus_low - kInheritTolerance || s + fu > option.plus_high + kInheritTolerance) return false;
+  if (s - fu < std::max(option.minus_low, b.minus_low) - kInheritTolerance ||
+      s + fu > std::min(option.plus_high, b.plus_high) + kInheritTolerance)
+    return false;
   if (option.lane == formulation::kOncomingLane) {
     if (s - fu < option.low - kInheritTolerance || s + fu > option.high + kInheritTolerance) return false;
   }

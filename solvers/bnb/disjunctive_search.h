@@ -70,6 +70,10 @@ class DisjunctiveSearch {
   struct Bounds {
     std::vector<double> low, high;
     int forced_after = 0;
+    // s(j) - f u(j) >= minus_low and s(j) + f u(j) <= plus_high at the node's own step j (from
+    // its states, joint_reach.h).
+    double minus_low = -std::numeric_limits<double>::infinity();
+    double plus_high = std::numeric_limits<double>::infinity();
   };
   struct Node {
     double bound = 0.0;

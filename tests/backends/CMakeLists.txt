@@ -44,3 +44,10 @@ overtake_add_test(backend_tiny_weights_test
   SOURCES tiny_weights_test.cc
   LIBS overtake::solvers overtake::test_support
   LABELS unit TIMEOUT 60)
+
+# bnb's joint (s, u) presolve: hand-computed sets, every feasible plan of enum inside the
+# presolved options, the root bound below the optimum.
+overtake_add_test(bnb_joint_reach_test
+  SOURCES joint_reach_test.cc
+  LIBS overtake::solvers overtake::bnb overtake::test_support
+  LABELS unit TIMEOUT 120)
