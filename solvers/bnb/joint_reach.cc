@@ -246,9 +246,22 @@ JointReachReport TightenByJointReach(const formulation::Instance& instance, Step
     }
     step = std::move(kept);
     options->minus_low[j] = kInf, options->plus_high[j] = -kInf;
-    for (const StepOption& o : step)
-      options->minus_low[j] = std::min(options->minus_low[j], o.minus_low),
+    double range_low = kInf, range_high = -kInf;
+    for (const StepOption& o : step) {
+      options->minus_low[j] = std::min(options->minus_low[j], o.minus_low);
       options->plus_high[j] = std::max(options->plus_high[j], o.plus_high);
+      range_low = std::min(range_low, o.range_low), range_high = std::max(range_high, o.range_high);
+    }
+    // A bound that every point of the range meets at any speed 0 <= u <= v̄ is no row (the QP
+    // would only scan it): s - f u >= minus_low holds when range_low - f v̄ >= minus_low, and
+    // s + f u <= plus_high when range_high + f v̄ <= plus_high.
+    const double f = options->ego_speed_factor, v_max = instance.limits.v_max;
+    for (StepOption& o : step) {
+      if (o.range_low - f * v_max >= o.minus_low) o.minus_low = -kInf;
+      if (o.range_high + f * v_max <= o.plus_high) o.plus_high = kInf;
+    }
+    if (range_low - f * v_max >= options->minus_low[j]) options->minus_low[j] = -kInf;
+    if (range_high + f * v_max <= options->plus_high[j]) options->plus_high[j] = kInf;
     if (step.empty()) options->minus_low[j] = -kInf, options->plus_high[j] = kInf;
   }
   return report;
