@@ -118,13 +118,10 @@ open(path, "w", encoding="utf-8").write(text.replace(old, new))
 EOF
 }
 
-# Only the programs of the unit suite (scripts/unit-test-targets.sh, as make test-sanitize): a
+# Only the programs of the unit suite (the target unit_test_programs, tests/CMakeLists.txt): a
 # mutant relinks just those, and the copy never builds the SUMO scene tests, benchmarks or the
 # Python module, which `ctest -L unit` does not run.
-build() {
-  # shellcheck disable=SC2086  # a list of target names
-  nice -n 5 cmake --build "$BUILD" -j "$JOBS" --target $UNIT_TARGETS >"$WORK/build.log" 2>&1
-}
+build() { nice -n 5 cmake --build "$BUILD" -j "$JOBS" --target unit_test_programs >"$WORK/build.log" 2>&1; }
 # Runs the unit suite; prints the failed tests' names (empty when all pass); status 1 on a failure.
 unit_tests() {
   local out=$WORK/ctest.log
@@ -176,8 +173,6 @@ fi
 # shellcheck disable=SC2086  # CMAKE_FLAGS is a list of flags, split at spaces as in the Makefile
 cmake -S "$SRC" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DBUILD_BENCHMARKS=OFF ${CMAKE_FLAGS:-} \
   >"$WORK/configure.log" 2>&1 || { echo "mutants: the copy does not configure ($WORK/configure.log)"; exit 2; }
-UNIT_TARGETS=$(bash "$SRC/scripts/unit-test-targets.sh" "$BUILD" | paste -sd' ' -)
-[[ -n "$UNIT_TARGETS" ]] || { echo "mutants: no unit-test programs in $BUILD"; exit 2; }
 echo "mutants: baseline build and unit suite in $WORK"
 build || { echo "mutants: the unmutated tree does not build ($WORK/build.log)"; exit 2; }
 if ! failed=$(unit_tests); then
