@@ -73,6 +73,12 @@ mutant follower-gap-no-tau-term control/safe_distance.cc \
   '(reach * reach - tb * tb - v_leader' '(reach * reach - v_leader'
 mutant shield-one-lane-in-change control/safety_shield.cc \
   'if (target_lane != lane) keep_stopping_distance(GapsIn(s, lane));' ''
+# Time grids (issue 24): a shared plan's age truncated instead of rounded (one period short at
+# Ts = 0.3 on thousands of period pairs), and the V2V delay in periods truncated (0.6 s at 0.2 s)
+mutant truncated-plan-age control/shared_plans.cc \
+  'static_cast<int>(formulation::WholePeriods(now - plan.time, plan.dt))' 'static_cast<int>((now - plan.time) / plan.dt)'
+mutant truncated-v2v-delay control/perception.cc \
+  'static_cast<int>(formulation::WholePeriods(s.v2v_delay, period))' 'static_cast<int>(s.v2v_delay / period)'
 
 # A mutants file replaces the list above.
 if [[ -n "${MUTANTS_FILE:-}" ]]; then
