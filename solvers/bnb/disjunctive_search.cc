@@ -56,6 +56,9 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption& option, const N
   const double lane_cost = instance_.weights.lane;
   double optimistic = child.bound;  // the λ-QP's value at child.x: an upper limit of what it can prove
   bool any = false;
+  // Only the undecided steps carry a λ: a decided step's lane is already counted in lanes_used,
+  // so a λ left there by an earlier call (at a deeper node) would charge it twice.
+  std::fill(lane_weight_.begin(), lane_weight_.begin() + j + 1, 0.0);
   for (int i = j + 1; i <= horizon; ++i) {
     lane_weight_[i] = 0.0;
     const double bottom = child.bounds.low[i], top = child.bounds.high[i];
