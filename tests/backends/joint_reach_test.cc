@@ -146,3 +146,23 @@ TEST(JointReach, RootBoundNeverExceedsTheOptimum) {
 
 }  // namespace
 }  // namespace overtake
+
+namespace overtake {
+namespace {
+
+// The lane-term bound's multipliers live on the undecided steps only (docs/decisions/core.md): a
+// λ left on a decided oncoming step charged it twice and cut this scene's optimum (bnb -112.6758,
+// enum with 3 switches -112.7067).
+TEST(JointReach, LaneTermBoundKeepsTheOptimumOfAHardScene) {
+  const formulation::Instance instance =
+      formulation::ReadInstanceFile("data/dense/hard/global-12-t0001130_cav.ab.7_committed.json");
+  const solvers::Solution got = solvers::Create("bnb", {{"time_limit_ms", "1e9"}})->Solve(instance);
+  const solvers::Solution heuristic = testing::ReferenceEnumeration(3)->Solve(instance);
+  ASSERT_EQ(got.status, solvers::Status::kOptimal) << got.BriefReport();
+  ASSERT_TRUE(solvers::HasPlan(heuristic.status)) << heuristic.BriefReport();
+  EXPECT_LE(got.objective, heuristic.objective + testing::AgreementTolerance(heuristic.objective));
+  EXPECT_NEAR(got.objective, -112.7067198390, 1e-6);
+}
+
+}  // namespace
+}  // namespace overtake
