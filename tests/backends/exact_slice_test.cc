@@ -66,6 +66,9 @@ TEST(ExactSlice, BnbIsNeverWorseThanEnumerationOnHardScenes) {
            Scene{"data/dense/hard/global-10-t0001115_cav.ba.3_pass.json", 2},
            Scene{"data/dense/hard/global-12-t0002390_cav.ab.14_pass.json", 2},
            Scene{"data/dense/hard/global-14-t0002145_cav.ba.11_pass.json", 2},  // infeasible
+           // A closed-loop scene (paper profile, single, flow 12, seed 2, 157.5 s) whose optimum, a
+           // return to the oncoming lane at step 11, a root presolve once cut (-183.23 for -183.78).
+           Scene{"tests/backends/data/joint-reach-cut-single-12-t00157500_cav.ba.1_paper.json", 3},
        }) {
     const char* file = scene.file;
     SCOPED_TRACE(file);
