@@ -17,15 +17,7 @@ import json
 import pathlib
 import sys
 
-
-def percentile(values, q):
-    values = sorted(values)
-    if not values:
-        return float("nan")
-    pos = q * (len(values) - 1)
-    lo = int(pos)
-    hi = min(lo + 1, len(values) - 1)
-    return values[lo] + (pos - lo) * (values[hi] - values[lo])
+from summarize_solutions import percentile  # linear interpolation between ranks
 
 
 def read(path):
