@@ -7,32 +7,9 @@
 # with the reason on stderr; the caller skips its test. Other non-zero codes: the set-up failed.
 set -uo pipefail
 
-action=${1:-}
-dir=${2:-}
-if [ -z "$action" ] || [ -z "$dir" ]; then
-  echo "usage: $0 start|stop DIR" >&2
-  exit 2
-fi
-mkdir -p "$dir"
-dir=$(cd "$dir" && pwd)
-
-skip() { echo "slurm_single_node: $*" >&2; exit 77; }
-
-# Stops the daemons of the given pid files: SIGTERM to all, then waits (up to 10 s) for each.
-stop_daemons() {
-  local pids=() pidfile pid
-  for pidfile in "$@"; do
-    [ -f "$pidfile" ] || continue
-    pid=$(cat "$pidfile")
-    if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then
-      kill "$pid" 2>/dev/null && pids+=("$pid")
-    fi
-    rm -f "$pidfile"
-  done
-  for pid in "${pids[@]}"; do
-    for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-  done
-}
+DAEMONS_NAME=slurm_single_node
+# shellcheck source=local_daemons.sh
+source "$(dirname "$0")/local_daemons.sh"
 
 if [ "$action" = stop ]; then
   stop_daemons "$dir/slurmd.pid" "$dir/slurmctld.pid" "$dir/munged.pid"

@@ -16,27 +16,12 @@
 # /run is untouched. Its logins, and the jobs they run, see that empty /run.
 set -uo pipefail
 
-action=${1:-}
-dir=${2:-}
-if [ -z "$action" ] || [ -z "$dir" ]; then
-  echo "usage: $0 start|stop DIR" >&2
-  exit 2
-fi
-mkdir -p "$dir"
-dir=$(cd "$dir" && pwd)
-
-skip() { echo "sshd_local: $*" >&2; exit 77; }
-fail() { echo "sshd_local: $*" >&2; exit 1; }
+DAEMONS_NAME=sshd_local
+# shellcheck source=local_daemons.sh
+source "$(dirname "$0")/local_daemons.sh"
 
 if [ "$action" = stop ]; then
-  if [ -f "$dir/sshd.pid" ]; then
-    pid=$(cat "$dir/sshd.pid")
-    if [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; then
-      kill "$pid"
-      for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-    fi
-    rm -f "$dir/sshd.pid"
-  fi
+  stop_daemons "$dir/sshd.pid"
   exit 0
 fi
 [ "$action" = start ] || fail "unknown action $action (start or stop)"
