@@ -14,8 +14,7 @@ const formulation::Vehicle* UnseenBound(const Situation& s, const formulation::I
   const formulation::Vehicle* bound = nullptr;
   double farthest = 0.0;
   const double known = std::min(s.oncoming_sight, s.fast_sight);  // nothing unknown of any kind before it
-  const int n = static_cast<int>(std::min(s.selected.size(), instance.vehicles.size()));
-  for (int p = 0; p < n; ++p) {
+  for (int p = 0; p < SelectedRows(s, instance); ++p) {
     const Selected& c = s.selected[p];
     if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir) continue;
     // z is the far end (Frame::Reference); the near end z - L must lie within the sight.
@@ -40,7 +39,7 @@ void AddUnseenVehicle(const Situation& s, const CavSettings& cav, formulation::I
 }
 
 void InflateOncoming(const Situation& s, double accel, formulation::Instance& instance) {
-  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
+  for (int p = 0; p < SelectedRows(s, instance); ++p) {
     const Selected& c = s.selected[p];
     if (c.lane != formulation::kOncomingLane || c.track.state.dir == s.ego.dir || c.planned) continue;
     formulation::Vehicle& v = instance.vehicles[p];
@@ -53,7 +52,7 @@ void InflateOncoming(const Situation& s, double accel, formulation::Instance& in
 }
 
 void InflateOwnLane(const Situation& s, double accel, formulation::Instance& instance) {
-  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(instance.vehicles.size()); ++p) {
+  for (int p = 0; p < SelectedRows(s, instance); ++p) {
     const Selected& c = s.selected[p];
     if (c.lane != formulation::kOwnLane || c.track.state.dir != s.ego.dir || c.planned) continue;
     formulation::Vehicle& v = instance.vehicles[p];
@@ -137,7 +136,7 @@ formulation::Instance CompletingProblem(const Situation& s, const ControlSetting
                                         int leader) {
   formulation::Instance completing = CommittedProblem(s, settings, cav);
   const double relief = 1 - settings.complete_margin_scale;
-  for (int p = 0; p < static_cast<int>(s.selected.size()) && p < static_cast<int>(completing.vehicles.size()); ++p) {
+  for (int p = 0; p < SelectedRows(s, completing); ++p) {
     const Selected& c = s.selected[p];
     if (c.lane != formulation::kOwnLane || c.track.state.dir != s.ego.dir) continue;
     formulation::Vehicle& v = completing.vehicles[p];

@@ -318,25 +318,26 @@ void Controller::DecideOncomingLane(SafePeriod& p, const std::string& cav, const
     }
   }
   solvers::Solution committed = SolveIn(p, cav, "committed", *p.committed);
-  if (settings_.complete_margin_scale < 1 && Planned(committed)) {
-    // An abort (back behind the leader the pass started behind): complete it instead where the
-    // own-lane margins, scaled, allow.
-    const Selected* leader = OwnLaneLeader(s);
-    auto started = pass_leader_.find(cav);
-    if (leader && started != pass_leader_.end() && leader->track.state.id == started->second) {
-      const int index = static_cast<int>(leader - s.selected.data());
-      const double s_end = formulation::EgoPositions(*p.committed, committed.plan.u).back();
-      if (s_end < p.committed->vehicles[index].s.back()) {
-        p.completing = CompletingProblem(s, settings_, cav_, index);
-        solvers::Solution completing = SolveIn(p, cav, "completing", *p.completing);
-        if (Planned(completing)) {
-          p.problems.emplace_back(PlanKind::kCommitted, &*p.completing);
-          committed = std::move(completing);
-        }
-      }
-    }
-  }
-  if (Planned(committed)) p.chosen = std::move(committed), p.kind = PlanKind::kCommitted;
+  if (!Planned(committed)) return;
+  if (settings_.complete_margin_scale < 1 && TryCompleting(p, cav, s, committed)) return;
+  p.chosen = std::move(committed), p.kind = PlanKind::kCommitted;
+}
+
+bool Controller::TryCompleting(SafePeriod& p, const std::string& cav, const Situation& s,
+                               const solvers::Solution& committed) {
+  const Selected* leader = OwnLaneLeader(s);
+  auto started = pass_leader_.find(cav);
+  if (!leader || started == pass_leader_.end() || leader->track.state.id != started->second) return false;
+  const int index = static_cast<int>(leader - s.selected.data());
+  // Back ahead of that leader at H already: no abort to replace.
+  if (formulation::EgoPositions(*p.committed, committed.plan.u).back() >= p.committed->vehicles[index].s.back())
+    return false;
+  p.completing = CompletingProblem(s, settings_, cav_, index);
+  solvers::Solution completing = SolveIn(p, cav, "completing", *p.completing);
+  if (!Planned(completing)) return false;
+  p.problems.emplace_back(PlanKind::kCommitted, &*p.completing);
+  p.chosen = std::move(completing), p.kind = PlanKind::kCommitted;
+  return true;
 }
 
 Decision Controller::DecideSafe(const std::string& cav, const Situation& s) {

@@ -158,6 +158,11 @@ class Controller {
   // Contingency (contingency.h): solves the worst-case problem one step after `nominal`'s first
   // step; when the exit plan it gives is feasible for the worst case, chooses `nominal` with it.
   bool TryExit(SafePeriod& p, const std::string& cav, const Situation& situation, const solvers::Solution& nominal);
+  // control.complete_margin_scale < 1: when `committed` returns behind the leader the pass
+  // started behind (an abort), chooses the completing problem's plan (candidate_problems.h)
+  // instead, when it has one.
+  bool TryCompleting(SafePeriod& p, const std::string& cav, const Situation& situation,
+                     const solvers::Solution& committed);
 
   std::unique_ptr<solvers::Backend> backend_;
   ControlSettings settings_;

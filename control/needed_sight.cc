@@ -18,7 +18,7 @@ namespace {
 
 // Whether `pass` has a plan; counts the solve.
 bool SolvesWithPlan(const formulation::Instance& pass, const ControlSettings& settings, solvers::Backend& backend,
-             int& solves) {
+                    int& solves) {
   solvers::SolveOptions options;
   options.time_limit_ms = settings.time_limit_ms;
   ++solves;
@@ -39,8 +39,8 @@ Situation WithoutOncomingTraffic(const Situation& s) {
   Situation out = s;
   out.selected.clear();
   out.instance.vehicles.clear();
-  const std::size_t n = std::min(s.selected.size(), s.instance.vehicles.size());
-  for (std::size_t p = 0; p < s.instance.vehicles.size(); ++p) {
+  const int n = SelectedRows(s, s.instance);
+  for (int p = 0; p < static_cast<int>(s.instance.vehicles.size()); ++p) {
     const bool oncoming = p < n && s.selected[p].lane == formulation::kOncomingLane &&
                           s.selected[p].track.state.dir != s.ego.dir;
     if (oncoming) continue;

@@ -65,8 +65,11 @@ std::map<std::string, SharedPlan> PlanChannel::Deliver(const std::string& receiv
   std::bernoulli_distribution lost(settings_.loss);
   for (const auto& [sender, sent] : sent_) {
     if (sender == receiver) continue;
-    // The newest plan that has arrived by now.
-    auto it = std::find_if(sent.rbegin(), sent.rend(), [&](const SharedPlan& p) { return formulation::WholePeriods(now - p.time, period_) >= settings_.delay_periods; });
+    // The newest plan that has arrived by now: at least delay_periods old.
+    auto arrived = [&](const SharedPlan& p) {
+      return formulation::WholePeriods(now - p.time, period_) >= settings_.delay_periods;
+    };
+    auto it = std::find_if(sent.rbegin(), sent.rend(), arrived);
     if (it == sent.rend()) continue;
     auto tried = inbox.tried.find(sender);
     if (tried != inbox.tried.end() && tried->second >= it->time) continue;  // offered before

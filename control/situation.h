@@ -2,6 +2,7 @@
 // selected around it (their current tracks) and the MI-MPC instance built from them.
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -35,5 +36,11 @@ struct Situation {
 // The nearest vehicle ahead of the ego in its own lane that travels in its direction (the one
 // an overtake passes first), or nullptr.
 const Selected* OwnLaneLeader(const Situation& situation);
+
+// How many of situation.selected have a row in `instance` (the situation's instance, or one
+// built from it): rows p below this are selected[p]'s; virtual obstacles come after them.
+inline int SelectedRows(const Situation& situation, const formulation::Instance& instance) {
+  return static_cast<int>(std::min(situation.selected.size(), instance.vehicles.size()));
+}
 
 }  // namespace overtake::control
