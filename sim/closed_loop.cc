@@ -58,8 +58,9 @@ void ClosedLoop::Run() {
   wall_start_ = last_progress_ = std::chrono::steady_clock::now();
   for (const Insertion& in : ParseScenario(settings_.traffic.scenario)) world_.Insert(in);
   scene_ = world_.ReadScene();
+  const bool mpc = control::IsMpcMode(settings_.cav.mode);
   for (long k = 0; k < total_steps_; ++k) {
-    if (k % period_steps_ == 0 && control::IsMpcMode(settings_.cav.mode)) ControlPeriod(formulation::StepTime(k, settings_.run.step));
+    if (mpc && k % period_steps_ == 0) ControlPeriod(formulation::StepTime(k, settings_.run.step));
     Step(k);
   }
   events_.Finish(settings_.run.duration);

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/collisions.h"
-#include "formulation/time_grid.h"
-#include "sim/events.h"
 #include "control/controller.h"
 #include "control/scene.h"
+#include "formulation/time_grid.h"
+#include "sim/collisions.h"
+#include "sim/events.h"
 
 namespace overtake::sim {
 

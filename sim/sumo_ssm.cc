@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/number_text.h"
 #include "formulation/time_grid.h"
+#include "io/number_text.h"
 
 namespace overtake::sim {
 namespace {
@@ -125,7 +125,7 @@ SsmSummary SummarizeSsm(const std::vector<SsmEncounter>& encounters, double ttc_
     std::sort(list.begin(), list.end(), [](const SsmEncounter* a, const SsmEncounter* b) { return a->begin < b->begin; });
     double group_end = -1e300;
     for (const SsmEncounter* e : list) {
-      if (e->begin <= group_end + 1e-9) {  // the other vehicle's record of the same encounter
+      if (formulation::AtOrBefore(e->begin, group_end)) {  // the other vehicle's record of the same encounter
         group_end = std::max(group_end, e->end);
         continue;
       }
@@ -185,7 +185,7 @@ int CountEmergencyBrakeEpisodes(const std::vector<SumoEmergencyBrake>& warnings,
   for (const SumoEmergencyBrake& w : warnings) {
     if (!counts(w.vehicle)) continue;
     auto it = last.find(w.vehicle);
-    const bool fresh = it == last.end() || w.time - it->second >= episode_gap - 1e-9;
+    const bool fresh = it == last.end() || formulation::AtOrBefore(episode_gap, w.time - it->second);
     if (fresh && formulation::AtOrBefore(measured_from, w.time)) ++episodes;
     last[w.vehicle] = w.time;
   }

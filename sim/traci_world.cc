@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "formulation/time_grid.h"
 #include "io/atomic_file.h"
 #include "io/number_text.h"
 #include "sim/cav_colours.h"
@@ -73,7 +74,7 @@ class GuiWorld final : public SumoApiWorld<TraciApi> {
   void Step() override {
     SumoApiWorld<TraciApi>::Step();
     // sumo-gui saves the picture of the view after the next step is drawn (SUMO's GUI.screenshot).
-    if (screenshot_every_ > 0 && Time() + 1e-9 >= next_screenshot_) {
+    if (screenshot_every_ > 0 && formulation::AtOrBefore(next_screenshot_, Time())) {
       char name[64];
       std::snprintf(name, sizeof(name), "screenshot_%07.1fs.png", Time());
       libtraci::GUI::screenshot(kView, (screenshot_dir_ / name).string());
