@@ -129,16 +129,11 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   } else {
     joint_.Advance(from, option, b->low[j], b->high[j], reach);
     if (reach->empty()) return false;
-    const double f = options_.ego_speed_factor;
-    double low_s = kInf, high_s = -kInf, minus_low = kInf, plus_high = -kInf;
-    for (const ReachPoint& p : *reach) {
-      low_s = std::min(low_s, p.s), high_s = std::max(high_s, p.s);
-      minus_low = std::min(minus_low, p.s - f * p.u), plus_high = std::max(plus_high, p.s + f * p.u);
-    }
-    b->low[j] = std::max(b->low[j], low_s - kPropagationSlack);
-    b->high[j] = std::min(b->high[j], high_s + kPropagationSlack);
-    b->minus_low = minus_low - kPropagationSlack;
-    b->plus_high = plus_high + kPropagationSlack;
+    const JointReach::Extent e = ExtentOf(*reach, options_.ego_speed_factor);
+    b->low[j] = std::max(b->low[j], e.low - kPropagationSlack);
+    b->high[j] = std::min(b->high[j], e.high + kPropagationSlack);
+    b->minus_low = e.minus_low - kPropagationSlack;
+    b->plus_high = e.plus_high + kPropagationSlack;
   }
   // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
   // later step's narrow options (the pass problem's place ahead of the leader at H) move the
@@ -159,18 +154,20 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   return true;
 }
 
-void DisjunctiveSearch::SetUndecidedRows(int i) {
+void DisjunctiveSearch::SetSpeedRows(int i, double minus_low, double plus_high) {
   const int r = kRowsPerStep * (i - 1);
   const double f = options_.ego_speed_factor;
-  if (std::isfinite(options_.minus_low[i]))
-    model_->SetPositionRow(r + 1, i, -f, options_.minus_low[i], kInf);
+  if (std::isfinite(minus_low))
+    model_->SetPositionRow(r + 1, i, -f, minus_low, kInf);
   else
     model_->ClearRow(r + 1);
-  if (std::isfinite(options_.plus_high[i]))
-    model_->SetPositionRow(r + 2, i, f, -kInf, options_.plus_high[i]);
+  if (std::isfinite(plus_high))
+    model_->SetPositionRow(r + 2, i, f, -kInf, plus_high);
   else
     model_->ClearRow(r + 2);
 }
+
+void DisjunctiveSearch::SetUndecidedRows(int i) { SetSpeedRows(i, options_.minus_low[i], options_.plus_high[i]); }
 
 void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b) {
   const int horizon = instance_.horizon;
@@ -178,19 +175,9 @@ void DisjunctiveSearch::SetRows(int j, const StepOption* option, const Bounds& b
     const int r = kRowsPerStep * (j - 1);
     model_->SetPositionRowBounds(r, std::max(option->s_low, b.low[j]), std::min(option->s_high, b.high[j]));
     // (C4) of an oncoming option, and the option's own bounds on s ∓ f u (joint_reach.h).
-    const double f = options_.ego_speed_factor;
-    const double minus_low =
-        std::max({option->lane == formulation::kOncomingLane ? option->low : -kInf, option->minus_low, b.minus_low});
-    const double plus_high =
-        std::min({option->lane == formulation::kOncomingLane ? option->high : kInf, option->plus_high, b.plus_high});
-    if (std::isfinite(minus_low))
-      model_->SetPositionRow(r + 1, j, -f, minus_low, kInf);
-    else
-      model_->ClearRow(r + 1);
-    if (std::isfinite(plus_high))
-      model_->SetPositionRow(r + 2, j, f, -kInf, plus_high);
-    else
-      model_->ClearRow(r + 2);
+    const bool oncoming = option->lane == formulation::kOncomingLane;
+    SetSpeedRows(j, std::max({oncoming ? option->low : -kInf, option->minus_low, b.minus_low}),
+                 std::min({oncoming ? option->high : kInf, option->plus_high, b.plus_high}));
   }
   for (int i = option != nullptr ? j + 1 : std::max(j, 1); i <= horizon; ++i) {
     const int r = kRowsPerStep * (i - 1);

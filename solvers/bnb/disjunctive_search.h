@@ -100,6 +100,9 @@ class DisjunctiveSearch {
   // Rows of a node at depth j: its option rows at step j (when option != nullptr), and
   // the position bounds of steps j..H.
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
+  // Rows R1, R2 of step i: s(i) - f u(i) >= minus_low and s(i) + f u(i) <= plus_high, each
+  // cleared when infinite.
+  void SetSpeedRows(int i, double minus_low, double plus_high);
   // Rows R1, R2 of an undecided step i: the step's bounds on s(i) ∓ f u(i).
   void SetUndecidedRows(int i);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;

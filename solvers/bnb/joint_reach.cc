@@ -195,14 +195,9 @@ bool JointReach::Propagate(int j, const ReachPolygon& from, std::vector<double>*
         reach.assign(points_.begin(), points_.end());
       else
         HullInto(&points_, &reach);
-      double reach_min = kInf, reach_max = -kInf;
-      for (const Point& p : reach) reach_min = std::min(reach_min, p.s), reach_max = std::max(reach_max, p.s);
-      if (extents != nullptr) {
-        JointReach::Extent& e = (*extents)[i][index];
-        e = {reach_min, reach_max, kInf, -kInf};
-        for (const Point& p : reach) e.minus_low = std::min(e.minus_low, p.s - f * p.u), e.plus_high = std::max(e.plus_high, p.s + f * p.u);
-      }
-      new_low = std::min(new_low, reach_min), new_high = std::max(new_high, reach_max);
+      const Extent e = ExtentOf(reach, f);
+      if (extents != nullptr) (*extents)[i][index] = e;
+      new_low = std::min(new_low, e.low), new_high = std::max(new_high, e.high);
       own = own || o.lane == formulation::kOwnLane;
     }
     if (n_current == 0) return false;
@@ -213,6 +208,15 @@ bool JointReach::Propagate(int j, const ReachPolygon& from, std::vector<double>*
     n_previous = n_current;
   }
   return true;
+}
+
+JointReach::Extent ExtentOf(const ReachPolygon& states, double f) {
+  JointReach::Extent e{kInf, -kInf, kInf, -kInf};
+  for (const ReachPoint& p : states) {
+    e.low = std::min(e.low, p.s), e.high = std::max(e.high, p.s);
+    e.minus_low = std::min(e.minus_low, p.s - f * p.u), e.plus_high = std::max(e.plus_high, p.s + f * p.u);
+  }
+  return e;
 }
 
 JointReachReport TightenByJointReach(const formulation::Instance& instance, StepOptions* options) {

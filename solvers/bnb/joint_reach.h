@@ -73,6 +73,10 @@ class JointReach {
   ReachPolygon clipped_, scratch_;
 };
 
+// The extremes of s, s - f u and s + f u over `states` (linear functions: attained at its
+// vertices); low > high when `states` is empty.
+JointReach::Extent ExtentOf(const ReachPolygon& states, double f);
+
 struct JointReachReport {
   int options_dropped = 0;  // options with no reachable state
   int ranges_narrowed = 0;  // options whose position range shrank by more than 1 mm
