@@ -213,9 +213,15 @@ TEST(RoundingBackends, TinyTimeLimitGivesTimeLimit) {
 
 // --- The pipeline with fake relaxation engines -------------------------------------------
 
-// An engine that returns a fixed result.
+// An engine that returns a fixed result, its point cut to the variables of the relaxation it is
+// given: u and D come first, and Relax drops the side binaries of vacuous pairs (the fake
+// points below set every side binary to 0).
 RelaxationEngine FakeEngine(RelaxationResult result) {
-  return [result](const formulation::SparseQp&, const TimeBudget&) { return result; };
+  return [result](const formulation::SparseQp& qp, const TimeBudget&) {
+    RelaxationResult r = result;
+    if (r.x.size() > static_cast<std::size_t>(qp.num_variables)) r.x.resize(qp.num_variables);
+    return r;
+  };
 }
 
 // A relaxed point with D(j) = d for all j, u(j) = v0 and every side binary 0.
@@ -372,6 +378,33 @@ TEST(DualBound, IsValidForAnyMultipliersAndTightAtIpoptsOptimum) {
   RelaxationResult none = r;
   none.row_duals.clear();
   EXPECT_FALSE(qp::DualBound(enc.qp, none.row_duals, none.bound_duals).has_value());
+}
+
+// Relax hands the engine the relaxation without its vacuous pairs (a row with N = 0 holds on
+// the reachable set); the result, back in the full layout, is the full relaxation's optimum.
+TEST(Relax, DropsVacuousPairsAndKeepsTheFullOptimumAndABound) {
+  for (const Instance& instance : {ts::LeaderAndOncoming(), ts::SqueezedMidOvertake(), ts::RandomInstance(7)}) {
+    const formulation::ReachableSet reach = formulation::ComputeReachableSet(instance);
+    const formulation::BigMEncoding enc = formulation::EncodeBigM(instance, reach);
+    const nlp::IpoptQpResult full = nlp::SolveWithIpopt(enc.qp);
+    ASSERT_EQ(full.status, nlp::IpoptQpStatus::kOptimal) << full.message;
+    int rows_seen = -1;
+    const RelaxationEngine ipopt = MakeIpoptEngine({});
+    const RelaxationEngine counting = [&](const formulation::SparseQp& qp, const TimeBudget& budget) {
+      rows_seen = qp.num_rows;
+      return ipopt(qp, budget);
+    };
+    const solvers::Deadline deadline(1e9);
+    const RelaxedPoint relaxed = Relax(instance, enc, counting, TimeBudget{&deadline, 1e9});
+    ASSERT_EQ(relaxed.result.status, RelaxationStatus::kOptimal) << relaxed.note;
+    EXPECT_LT(rows_seen, enc.qp.num_rows);
+    ASSERT_EQ(relaxed.result.x.size(), static_cast<std::size_t>(enc.qp.num_variables));
+    EXPECT_LE(enc.qp.MaxViolation(relaxed.result.x), 1e-5);  // Ipopt relaxes bounds by 1e-8 relative
+    EXPECT_NEAR(relaxed.result.objective, full.objective, 1e-5 * (1 + std::abs(full.objective)));
+    ASSERT_TRUE(relaxed.bound.has_value());
+    EXPECT_LE(*relaxed.bound, full.objective + 1e-6);
+    EXPECT_GE(*relaxed.bound, full.objective - 1e-4 * (1 + std::abs(full.objective)));
+  }
 }
 
 TEST(PolishQp, HasOneRowPerActiveDisjunctionPlusC2) {
