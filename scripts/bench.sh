@@ -27,7 +27,7 @@ mkdir -p "$out"
 extra=()
 for dir in "${@:2}"; do extra+=(--instances="$dir"); done
 if want backends; then
-  echo "== backend latency (data/instances, data/sim-instances/h20, data/dense/{sim,random,hard} ${extra[*]}) =="
+  echo "== backend latency (data/instances, data/sim-instances/h20, data/dense/{sim,random,hard,hard-safe,hard-paper} ${extra[*]}) =="
   "$bin/backend_latency_benchmark" "${extra[@]}" "${filter[@]}" --benchmark_min_time=0.05 \
     --benchmark_out="$out"/backends.json --benchmark_out_format=json | tee "$out"/backends.txt | sed -n '/Per-instance median/,$p'
 fi

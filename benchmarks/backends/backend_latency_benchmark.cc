@@ -7,7 +7,7 @@
 // solve on a fresh backend (what the closed loop sees after a cold start), nodes and QP
 // iterations per solve, and ratios to `bnb` measured in the same run, with p99 against the
 // 500 ms control budget. Sets by default: data/instances, data/sim-instances/h20 and
-// data/dense/{sim,random,hard}.
+// data/dense/{sim,random,hard,hard-safe,hard-paper}.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -113,7 +113,8 @@ void PrintSummary() {
 int main(int argc, char** argv) {
   std::vector<fs::path> dirs{OVERTAKE_DATA_DIR "/instances", OVERTAKE_DATA_DIR "/sim-instances/h20",
                              OVERTAKE_DATA_DIR "/dense/sim", OVERTAKE_DATA_DIR "/dense/random",
-                             OVERTAKE_DATA_DIR "/dense/hard"};
+                             OVERTAKE_DATA_DIR "/dense/hard",      OVERTAKE_DATA_DIR "/dense/hard-safe",
+                             OVERTAKE_DATA_DIR "/dense/hard-paper"};
   std::vector<std::string> backends{"bnb", "enum", "ipopt-round", "nlopt-round"};
   std::vector<char*> rest{argv[0]};
   for (int i = 1; i < argc; ++i) {

@@ -101,6 +101,47 @@ TEST(ExactAgreement, BnbIsNeverWorseThanDefaultEnumerationOnSimulationDumps) {
   ExpectNeverWorseThanDefaultEnumeration("data/sim-instances/h20");
 }
 
+// The hard closed-loop sets (data/dense/README.md): `enum` over every sequence with at most k
+// lane switches, k the switches of bnb's plan (at least 2), holds bnb's plan, so its optimum must
+// equal bnb's objective (no plan with k switches beats an exact optimum, and bnb's plan is one of
+// them); an infeasible instance has no plan of any switch count. (`enum` over all 2^20 sequences
+// takes up to a minute per instance here.)
+void ExpectEnumerationReachesTheOptimum(const std::string& dir) {
+  const auto instances = testing::ReadInstanceDirectory(dir);
+  EXPECT_GE(instances.size(), 40u);
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    SCOPED_TRACE(dir + " #" + std::to_string(i));
+    const auto& instance = instances[i];
+    const auto got = solvers::Create("bnb", {{"time_limit_ms", "1e9"}})->Solve(instance);
+    ASSERT_TRUE(got.status == Status::kOptimal || got.status == Status::kInfeasible) << got.BriefReport();
+    int switches = 0;
+    for (int j = 0; j < instance.horizon; ++j)
+      switches += got.status == Status::kOptimal && got.plan.lane[j] != (j == 0 ? instance.ego.lane : got.plan.lane[j - 1]);
+    const auto reference = testing::ReferenceEnumeration(std::max(2, switches))->Solve(instance);
+    if (got.status == Status::kInfeasible) {
+      EXPECT_FALSE(solvers::HasPlan(reference.status)) << reference.BriefReport();
+      continue;
+    }
+    ASSERT_TRUE(solvers::HasPlan(reference.status)) << reference.BriefReport();
+    EXPECT_NEAR(got.objective, reference.objective, testing::AgreementTolerance(got.objective));
+    ASSERT_TRUE(got.bound.has_value());
+    EXPECT_LE(*got.bound, got.objective + 1e-9);
+    EXPECT_GE(*got.bound, got.objective - testing::AgreementTolerance(got.objective));
+  }
+}
+
+TEST(ExactAgreement, EnumerationReachesBnbsOptimumOnTheHardSafeProfileSet) {
+  ExpectEnumerationReachesTheOptimum("data/dense/hard-safe");
+}
+
+TEST(ExactAgreement, EnumerationReachesBnbsOptimumOnThePaperProfileHardSet) {
+  ExpectEnumerationReachesTheOptimum("data/dense/hard-paper");
+}
+
+TEST(ExactAgreement, EnumerationReachesBnbsOptimumOnTheDenseHardSet) {
+  ExpectEnumerationReachesTheOptimum("data/dense/hard");
+}
+
 // Instances dumped from closed-loop runs with a 10-step horizon, all three modes: bnb equals
 // the enumeration of all 2^10 lane sequences.
 TEST(ExactAgreement, BnbEqualsFullEnumerationOnSimulationDumps) {
