@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -32,6 +33,15 @@ struct QpData {
   std::vector<Inequality> inequalities;
   int print_level = 0;
   int evaluations = 0;
+  // The time limit as SLSQP sees it: NLopt checks its maxtime only when it evaluates, and one
+  // SLSQP iteration (a dense least-squares subproblem) runs between two evaluations, so at long
+  // horizons a limit checked at an evaluation is overrun by up to a whole iteration. The
+  // objective forces a stop instead when the next evaluation is due past the limit: when the
+  // time since the start plus the longest interval between two evaluations so far exceeds it.
+  std::chrono::steady_clock::time_point start, last_evaluation;
+  double limit_s = 0.0;            // wall-time limit of this relaxation, s from start
+  double longest_interval_s = 0.0;  // longest time between two evaluations (or start and the first)
+  bool stopped_for_time = false;   // the objective forced the stop for the limit
 };
 
 QpData Compress(const formulation::SparseQp& qp) {
@@ -56,6 +66,13 @@ QpData Compress(const formulation::SparseQp& qp) {
 double Objective(unsigned n, const double* x, double* grad, void* data) {
   auto* d = static_cast<QpData*>(data);
   ++d->evaluations;
+  const auto now = std::chrono::steady_clock::now();
+  d->longest_interval_s = std::max(d->longest_interval_s, std::chrono::duration<double>(now - d->last_evaluation).count());
+  d->last_evaluation = now;
+  if (std::chrono::duration<double>(now - d->start).count() + d->longest_interval_s > d->limit_s) {
+    d->stopped_for_time = true;
+    throw nlopt::forced_stop();  // NLopt's C++ wrapper turns it into force_stop, optimize() rethrows
+  }
   double f = d->constant;
   for (unsigned i = 0; i < n; ++i) {
     double px = 0.0;
@@ -130,6 +147,7 @@ RelaxationResult SolveWithNlopt(const formulation::SparseQp& qp, const NloptRela
   const int n = qp.num_variables;
   QpData data = Compress(qp);
   data.print_level = settings.print_level;
+  data.limit_s = max_time;
   std::vector<double> x(n);
   for (int i = 0; i < n; ++i) {
     const double lo = qp.lower[i], hi = qp.upper[i];
@@ -149,6 +167,7 @@ RelaxationResult SolveWithNlopt(const formulation::SparseQp& qp, const NloptRela
     opt.set_xtol_rel(settings.xtol_rel);
     opt.set_maxeval(settings.max_evaluations);
     opt.set_maxtime(max_time);
+    data.start = data.last_evaluation = std::chrono::steady_clock::now();
     const nlopt::result r = opt.optimize(x, f);
     out.message = std::string("NLopt SLSQP: ") + ResultName(r);
     switch (r) {
@@ -164,8 +183,9 @@ RelaxationResult SolveWithNlopt(const formulation::SparseQp& qp, const NloptRela
     out.status = RelaxationStatus::kFailure;
     out.message = "NLopt SLSQP: roundoff limited";
   } catch (const nlopt::forced_stop&) {
-    out.status = RelaxationStatus::kFailure;
-    out.message = "NLopt SLSQP: forced stop";
+    out.status = data.stopped_for_time ? RelaxationStatus::kTimeLimit : RelaxationStatus::kFailure;
+    out.message = data.stopped_for_time ? "NLopt SLSQP: stopped, the next evaluation was due past the time limit"
+                                        : "NLopt SLSQP: forced stop";
   } catch (const std::invalid_argument& e) {
     out.status = RelaxationStatus::kFailure;
     out.message = std::string("NLopt SLSQP: invalid argument: ") + e.what();

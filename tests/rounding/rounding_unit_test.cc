@@ -19,6 +19,7 @@
 #include "solvers/rounding/pipeline_steps.h"
 #include "solvers/rounding/relaxation_rounding.h"
 #include "tests/support/random_instance.h"
+#include "tests/support/scaling_scenes.h"
 #include "tests/support/scenes.h"
 
 namespace overtake::rounding {
@@ -462,6 +463,32 @@ TEST(NloptRelaxation, SolvesASmallQpAndReportsBadSettings) {
   broken.linear[0] = std::numeric_limits<double>::quiet_NaN();
   const RelaxationResult n = SolveWithNlopt(broken, {}, TimeBudget{&deadline, 1e9});
   EXPECT_NE(n.status, RelaxationStatus::kOptimal) << n.message;
+}
+
+// NLopt checks its maxtime only between SLSQP iterations, so a limit is overrun by up to one
+// iteration; the objective stops SLSQP when the next evaluation is due past the limit (time so
+// far plus the longest interval between evaluations). With a limit of 1.2 times the first
+// iteration, SLSQP alone would start a second one; the criterion stops it at the second
+// evaluation. Behaviour only: the status, the evaluation count; no wall-time bound.
+TEST(NloptRelaxation, StopsBeforeAnEvaluationDuePastTheTimeLimit) {
+  const Instance instance = ts::ScalingInstance(ts::ScalingAxis::kHorizonFixedStep, 40, 0);
+  const formulation::BigMEncoding enc = formulation::EncodeBigM(instance, formulation::ComputeReachableSet(instance));
+  const solvers::Deadline deadline(1e9);
+  NloptRelaxationSettings one_iteration;
+  one_iteration.max_evaluations = 2;  // the start point and the first iterate
+  const double start = deadline.ElapsedMs();
+  ASSERT_EQ(SolveWithNlopt(enc.qp, one_iteration, TimeBudget{&deadline, 1e9}).status, RelaxationStatus::kLimit);
+  const double first_iteration_ms = deadline.ElapsedMs() - start;
+  const RelaxationResult r =
+      SolveWithNlopt(enc.qp, {}, TimeBudget{&deadline, deadline.ElapsedMs() + 1.2 * first_iteration_ms});
+  EXPECT_EQ(r.status, RelaxationStatus::kTimeLimit) << r.message;
+  EXPECT_LE(r.iterations, 2) << r.message;
+  EXPECT_FALSE(r.x.empty());
+
+  // Through the backend at H = 80 (SLSQP iterations of 0.1-1 s): status time_limit.
+  const Instance long_horizon = ts::ScalingInstance(ts::ScalingAxis::kHorizonFixedStep, 80, 0);
+  const solvers::Solution s = solvers::Create("nlopt-round", {{"time_limit_ms", "50"}})->Solve(long_horizon);
+  EXPECT_EQ(s.status, Status::kTimeLimit) << s.message;
 }
 
 }  // namespace
