@@ -78,6 +78,8 @@ void SetOptions(Ipopt::OptionsList& options, const IpoptQpSettings& settings) {
   options.SetIntegerValue("max_iter", settings.max_iterations);
   options.SetNumericValue("bound_relax_factor", settings.bound_relax_factor);
   options.SetNumericValue("max_cpu_time", settings.max_cpu_time);
+  options.SetIntegerValue("mumps_pivot_order", settings.mumps_pivot_order);
+  options.SetIntegerValue("min_refinement_steps", settings.min_refinement_steps);
   // A QP's derivatives are constant: Ipopt evaluates them once.
   options.SetStringValue("hessian_constant", "yes");
   options.SetStringValue("jac_c_constant", "yes");
@@ -93,6 +95,8 @@ bool IpoptQpSettings::IsValid(std::string* why) const {
   if (!(max_wall_time > 0.0)) return *why = "max_wall_time must be > 0", false;
   if (print_level < 0 || print_level > 12) return *why = "print_level must be in 0..12", false;
   if (!(bound_relax_factor >= 0.0)) return *why = "bound_relax_factor must be >= 0", false;
+  if (mumps_pivot_order < 0 || mumps_pivot_order > 7) return *why = "mumps_pivot_order must be in 0..7", false;
+  if (min_refinement_steps < 0) return *why = "min_refinement_steps must be >= 0", false;
   return true;
 }
 

@@ -19,6 +19,13 @@ struct IpoptQpSettings {
   double max_wall_time = 60.0;      // s of wall time, checked by us in every iteration (3.11 has no option)
   int print_level = 0;              // Ipopt `print_level`: 0 silent .. 12 verbose
   double bound_relax_factor = 1e-8; // Ipopt `bound_relax_factor`: bounds relaxed by this (relative); 0 = exact bounds
+  // Ipopt `mumps_pivot_order` (MUMPS ICNTL(7)): 0 AMD, 2 AMF, 3 SCOTCH, 4 PORD, 5 METIS, 6 QAMD,
+  // 7 MUMPS's choice (Ipopt's default). QAMD: a third fewer instructions per relaxation of the
+  // rounding backends than MUMPS's choice (docs/decisions/rounding.md).
+  int mumps_pivot_order = 6;
+  // Ipopt `min_refinement_steps`: iterative-refinement steps done on every KKT solve even when the
+  // residual is already small (Ipopt's default 1); more are done whenever the residual needs them.
+  int min_refinement_steps = 0;
   bool IsValid(std::string* why) const;
 };
 
