@@ -80,6 +80,7 @@ void SetOptions(Ipopt::OptionsList& options, const IpoptQpSettings& settings) {
   options.SetNumericValue("max_cpu_time", settings.max_cpu_time);
   options.SetIntegerValue("mumps_pivot_order", settings.mumps_pivot_order);
   options.SetIntegerValue("min_refinement_steps", settings.min_refinement_steps);
+  options.SetStringValue("mehrotra_algorithm", settings.mehrotra_algorithm ? "yes" : "no");
   // A QP's derivatives are constant: Ipopt evaluates them once.
   options.SetStringValue("hessian_constant", "yes");
   options.SetStringValue("jac_c_constant", "yes");

@@ -26,6 +26,9 @@ struct IpoptQpSettings {
   // Ipopt `min_refinement_steps`: iterative-refinement steps done on every KKT solve even when the
   // residual is already small (Ipopt's default 1); more are done whenever the residual needs them.
   int min_refinement_steps = 0;
+  // Ipopt `mehrotra_algorithm`: Mehrotra's predictor-corrector with an adaptive barrier, for LPs
+  // and convex QPs (Ipopt's default off).
+  bool mehrotra_algorithm = false;
   bool IsValid(std::string* why) const;
 };
 

@@ -21,8 +21,9 @@ struct IpoptRoundSettings {
   PipelineSettings pipeline;     // rounding, threshold sweep, polish and repairs (keys threshold, ...)
   // Ipopt's options of the relaxation; the keys are tolerance (`tol`), max_iterations
   // (`max_iter`) and print_level (0 silent .. 12 verbose, process stdout). Its wall and CPU
-  // limits are the time left of each solve.
-  nlp::IpoptQpSettings ipopt;
+  // limits are the time left of each solve. Mehrotra's predictor-corrector: 5-35 % less CPU
+  // time per solve than Ipopt's default barrier update, the same plans (docs/decisions/rounding.md).
+  nlp::IpoptQpSettings ipopt{.mehrotra_algorithm = true};
 
   std::vector<solvers::SettingField> Fields();
   bool IsValid(std::string* why) const;
