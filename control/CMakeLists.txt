@@ -4,5 +4,5 @@
 overtake_add_library(overtake_control overtake::control
   SOURCES settings.cc sensing.cc tracks.cc v2v.cc prediction.cc selection.cc instance_builder.cc
           situation.cc coverage.cc relay.cc safe_distance.cc stay_plan.cc virtual_obstacles.cc candidate_problems.cc
-          safety_shield.cc controller.cc contingency.cc needed_sight.cc perception.cc shared_plans.cc plan_prediction.cc
+          safety_shield.cc controller.cc contingency.cc needed_sight.cc perception.cc shared_plans.cc plan_prediction.cc queue_prediction.cc
   DEPS overtake::formulation overtake::solvers_api)

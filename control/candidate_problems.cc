@@ -153,8 +153,14 @@ std::optional<formulation::Instance> NominalProblem(const Situation& s, const Co
   if (!settings.contingency_unseen_hdv) probable.oncoming_sight = kUnlimitedSight;
   CavSettings hdv = cav;
   hdv.unseen_speed = cav.UnseenHdvSpeed();
-  if (s.instance.ego.lane == formulation::kOwnLane) return OwnLaneProblemsOf(probable, settings, hdv).pass;
-  return CommittedProblem(probable, settings, hdv);
+  std::optional<formulation::Instance> nominal = s.instance.ego.lane == formulation::kOwnLane
+                                                      ? OwnLaneProblemsOf(probable, settings, hdv).pass
+                                                      : CommittedProblem(probable, settings, hdv);
+  if (nominal && settings.contingency_open_end) {
+    RemoveObstacles(*nominal, kReturnWallId);
+    RemoveObstacles(*nominal, kPassWallId);
+  }
+  return nominal;
 }
 
 formulation::Instance WorstCaseProblem(const Situation& s, const ControlSettings& settings, const CavSettings& cav) {

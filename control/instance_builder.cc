@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/prediction.h"
+#include "control/queue_prediction.h"
 
 namespace overtake::control {
 
@@ -56,6 +57,7 @@ formulation::Instance BuildInstance(const VehicleState& ego, const Frame& frame,
     v.s = PredictPositions(c.s0, c.track.state.dir == ego.dir ? 1.0 : -1.0, v.v, k.period);
     in.vehicles.push_back(std::move(v));
   }
+  if (k.queue_prediction) KeepQueueOrder(selected, ego.dir, k.safety.min_gap, in);
   for (formulation::Vehicle& w : other_lane) in.vehicles.push_back(std::move(w));
   if (k.halted_leader_block && OncomingLaneBlockedByHaltedLeader(in, selected, ego.dir)) {
     double leader_s = in.ego.s;

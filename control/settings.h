@@ -87,6 +87,7 @@ struct ControlSettings {
   double fallback_decel = 4.0;       // fallback braking rate, m/s² (> 0)
   double fallback_return_gap = 2.0;  // fallback returns to the own lane with this gap free, m
   bool cautious_leaders = true;      // own-lane leaders are not predicted to accelerate
+  bool queue_prediction = false;     // no vehicle predicted through the one ahead of it in its lane (queue_prediction.h)
   bool halted_leader_block = true;   // no oncoming lane behind a halted own-lane leader (SUMO refuses the change)
   bool road_end_wall = true;         // the oncoming lane ends at the road end (a virtual obstacle)
   bool warm_start = true;            // previous plan shifted one step as warm start
@@ -109,6 +110,9 @@ struct ControlSettings {
   // kContingency: the nominal problem's unseen vehicle beyond the sight comes at
   // cav.unseen_hdv_speed (true), or there is none: only the known traffic (false).
   bool contingency_unseen_hdv = true;
+  // kContingency: the nominal plan need not be back in the own lane (nor ahead of the leader) by
+  // H: a pass of a platoon longer than the horizon goes on while its first step leaves an exit.
+  bool contingency_open_end = false;
   // Sight-seeking: behind a slower leader, while the pass is infeasible with the sight the CAV
   // has but feasible with the whole road seen, u(1) <= v_leader + seek_sight_gain (z - z*), so
   // that the front-to-front gap z tends to z*, where the CAV's own sensor sees the other lane to

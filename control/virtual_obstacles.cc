@@ -30,6 +30,10 @@ int LastPresentStep(const formulation::Instance& in, const formulation::Vehicle&
   return j;
 }
 
+void RemoveObstacles(formulation::Instance& in, const std::string& id) {
+  std::erase_if(in.vehicles, [&](const formulation::Vehicle& v) { return v.id == id; });
+}
+
 void CloseOncomingLane(formulation::Instance& in, int first, int last, const std::string& id) {
   formulation::Vehicle w = InertWall(in, formulation::kOncomingLane, id);
   for (int j = std::max(1, first); j <= last && j <= in.horizon; ++j) w.s[j] = in.ego.s;

@@ -26,6 +26,10 @@ int FirstPresentStep(const formulation::Instance& instance, const formulation::V
 // The last such step (-1 when it never is).
 int LastPresentStep(const formulation::Instance& instance, const formulation::Vehicle& vehicle);
 
+// Removes the virtual obstacles named `id` (appended after the selected rows, so the rows of
+// real vehicles keep their indices).
+void RemoveObstacles(formulation::Instance& instance, const std::string& id);
+
 // D(j) = 0 for first <= j <= last: an oncoming-lane body centred on the ego's position.
 void CloseOncomingLane(formulation::Instance& instance, int first, int last, const std::string& id);
 

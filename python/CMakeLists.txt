@@ -24,7 +24,7 @@ overtake_target_defaults(overtake_python)
 
 # The pure-Python modules, copied beside the extension whenever they change; _build.py tells the
 # package where this build's `overtake` binary is (simulate and sweep run it as a child process).
-set(OVERTAKE_PYTHON_SOURCES __init__.py errors.py run_files.py run_columns.py sweep_files.py processes.py toml_values.py)
+set(OVERTAKE_PYTHON_SOURCES __init__.py errors.py run_files.py run_columns.py sweep_files.py processes.py toml_values.py failed_attempts.py)
 set(copied "")
 foreach(file ${OVERTAKE_PYTHON_SOURCES})
   add_custom_command(OUTPUT ${OVERTAKE_PYTHON_PACKAGE_DIR}/${file}

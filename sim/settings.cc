@@ -116,6 +116,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.fallback_return_gap = c.Number("control.fallback_return_gap", k.fallback_return_gap);
   k.road_end_wall = c.Boolean("control.road_end_wall", k.road_end_wall);
   k.cautious_leaders = c.Boolean("control.cautious_leaders", k.cautious_leaders);
+  k.queue_prediction = c.Boolean("control.queue_prediction", k.queue_prediction);
   k.halted_leader_block = c.Boolean("control.halted_leader_block", k.halted_leader_block);
   k.warm_start = c.Boolean("control.warm_start", k.warm_start);
   k.stay_decel = c.Number("control.stay_decel", k.stay_decel);
@@ -129,6 +130,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   k.pass_rule = config::ReadChoice(c, "control.pass_rule", k.pass_rule);
   k.return_deadline = c.Boolean("control.return_deadline", k.return_deadline);
   k.contingency_unseen_hdv = c.Boolean("control.contingency_unseen_hdv", k.contingency_unseen_hdv);
+  k.contingency_open_end = c.Boolean("control.contingency_open_end", k.contingency_open_end);
   k.seek_sight_gain = c.Number("control.seek_sight_gain", k.seek_sight_gain);
   control::SelectionLimits& sel = k.selection;
   const int oncoming_default = k.profile == control::Profile::kSafe ? 4 : sel.oncoming_leaders;

@@ -12,3 +12,4 @@ overtake_add_test(control_needed_sight_test SOURCES needed_sight_test.cc
 overtake_add_test(control_contingency_test SOURCES contingency_test.cc
                   LIBS overtake::control overtake::solvers LABELS unit TIMEOUT 60)
 overtake_add_test(control_time_grid_test SOURCES time_grid_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)
+overtake_add_test(control_queue_prediction_test SOURCES queue_prediction_test.cc LIBS overtake::control LABELS unit TIMEOUT 60)

@@ -165,5 +165,30 @@ TEST(Contingency, EveryContingentPlanIsSafeAgainstTheWorstCaseOnRandomScenes) {
   EXPECT_GT(contingent, 20);  // the property was put to the test
 }
 
+// control.contingency_open_end: the nominal problem keeps every row of the complete one but the
+// two that end the pass by H (back in the own lane, ahead of the leader), from either lane; the
+// worst case keeps its return by H.
+TEST(Contingency, AnOpenEndedNominalPlanNeedNotBeBackByTheHorizon) {
+  auto ids = [](const formulation::Instance& in) {
+    std::vector<std::string> out;
+    for (const formulation::Vehicle& v : in.vehicles) out.push_back(v.id);
+    return out;
+  };
+  auto has = [](const std::vector<std::string>& v, const char* id) { return std::count(v.begin(), v.end(), id); };
+  for (int lane : {formulation::kOwnLane, formulation::kOncomingLane}) {
+    const Situation s = Scene(15, 10, lane == formulation::kOwnLane ? 25 : 5, 800, lane);
+    ControlSettings k = Contingency();
+    const std::vector<std::string> closed = ids(*NominalProblem(s, k, CavSettings{}));
+    k.contingency_open_end = true;
+    const std::vector<std::string> open = ids(*NominalProblem(s, k, CavSettings{}));
+    EXPECT_EQ(has(closed, kReturnWallId), 1) << lane;
+    EXPECT_EQ(has(open, kReturnWallId), 0) << lane;
+    EXPECT_EQ(has(closed, kPassWallId), lane == formulation::kOwnLane ? 1 : 0) << lane;
+    EXPECT_EQ(has(open, kPassWallId), 0) << lane;
+    EXPECT_EQ(closed.size() - open.size(), static_cast<size_t>(lane == formulation::kOwnLane ? 2 : 1)) << lane;
+    EXPECT_EQ(has(ids(WorstCaseProblem(s, k, CavSettings{})), kReturnWallId), 1) << lane;
+  }
+}
+
 }  // namespace
 }  // namespace overtake::control
