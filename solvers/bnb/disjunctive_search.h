@@ -15,10 +15,16 @@
 // steps, the step's at the others), and
 //   bound(node) = QP optimum + constant + γ2 (Σ_{j<=k} D(j) + #{j > k : forced at the node})
 // is a lower bound on every plan below it.
-// Branching is on the earliest undecided step (its options are few, and earlier steps
-// constrain later positions through s(j)), children in increasing bound order. A child whose
-// option already holds at the parent's optimum inherits it without a QP solve, so the first
-// dive follows the relaxation to a feasible leaf at almost no cost.
+// At an undecided step the rows on s(j) ∓ f u(j) are the loosest of the step's options within
+// [L(j), U(j)] (each at least what its range and 0 <= u <= v̄ imply).
+// Before branching, a node whose relaxation puts some later step in a hole between its options,
+// or in the oncoming lane for free beside a vehicle it could also stay behind or ahead of, is
+// split there into the plans below, above and (for the lane) in the oncoming lane in between
+// (Split, in the .cc); the relaxation's own plan, where it is one, is tried as an incumbent at
+// every node. Otherwise branching is on the earliest undecided step (its options are few, and
+// earlier steps constrain later positions through s(j)), children in increasing bound order. A
+// child whose option already holds at the parent's optimum inherits it without a QP solve, so
+// the first dive follows the relaxation to a feasible leaf at almost no cost.
 #pragma once
 
 #include <cstdint>
@@ -74,6 +80,18 @@ class DisjunctiveSearch {
     // its states, joint_reach.h).
     double minus_low = -std::numeric_limits<double>::infinity();
     double plus_high = std::numeric_limits<double>::infinity();
+    // Per step: 1 when a lane split left the step to its oncoming options only.
+    std::vector<char> oncoming;
+    // Per undecided step: its bounds on s(j) - f u(j) and s(j) + f u(j) (UndecidedSpeedBounds).
+    std::vector<double> speed_low, speed_high;
+  };
+  // Where Split cuts a node: at `step`, into s(step) <= below and s(step) >= above (and, for a lane
+  // split, the oncoming lane in between). `lane`: the relaxed s(step) lies in oncoming options
+  // only; else in no option at all (a hole).
+  struct SplitPoint {
+    int step = 0;
+    bool lane = false;
+    double below = 0.0, above = 0.0;
   };
   struct Node {
     double bound = 0.0;
@@ -90,19 +108,39 @@ class DisjunctiveSearch {
   };
 
   void Dive(int depth, const Node& node);
+  // The node's relaxation as a plan (its x, and per undecided step the own lane where s(j) lies in
+  // an own-lane gap, else the oncoming lane where (C4) holds): the incumbent when it is better.
+  void TryRelaxationPlan(int depth, const Node& node);
+  // Splits `node` (depth decided steps) at the point of FindSplit and dives into the parts
+  // (the comment above Split in the .cc); false when there is none.
+  bool Split(int depth, const Node& node);
+  // Among the undecided steps i > depth + 1, the one whose relaxed s(i) lies deepest (farthest
+  // from both ends) in a hole between the step's options within the node's bounds, or in a
+  // stretch where only oncoming options are left although the step has own-lane ones: `below` is
+  // the largest option end under s(i) (own-lane option end for a lane split), `above` the least
+  // start over it. False when every such s(i) lies in an own-lane option or the step is forced.
+  bool FindSplit(int depth, const Node& node, SplitPoint* split) const;
+  // Whether x meets the rows of every step after depth under `bounds` (positions, s ∓ f u).
+  bool WithinBounds(int depth, const Bounds& bounds, const Eigen::VectorXd& x) const;
+  // Propagates the bounds of step `from` (an undecided step after `depth`) forward to H and
+  // backward to depth + 1, and recounts the forced steps; false when some step is left without
+  // an option.
+  bool Repropagate(int depth, int from, Bounds* bounds);
   // Narrows bounds to `option` at step j and propagates them to steps j+1..H, from the states
   // `from` of the parent's path at step j - 1 (sets `reach` to the child's at step j; j = 0: the
   // start, `from` unused); false when some step is left without a reachable option.
   bool Narrow(int j, const StepOption& option, const ReachPolygon& from, Bounds* bounds, ReachPolygon* reach);
   // The hull [low, high] of step i's options within [lo, hi] (each option's range clipped to
   // it), and whether an own-lane option is among them; false when none is.
-  bool Snap(int i, double lo, double hi, double* low, double* high, bool* own_lane) const;
+  bool Snap(int i, bool oncoming_only, double lo, double hi, double* low, double* high, bool* own_lane) const;
   // Rows of a node at depth j: its option rows at step j (when option != nullptr), and
   // the position bounds of steps j..H.
   void SetRows(int j, const StepOption* option, const Bounds& bounds);
   // Rows R1, R2 of step i: s(i) - f u(i) >= minus_low and s(i) + f u(i) <= plus_high, each
   // cleared when infinite.
   void SetSpeedRows(int i, double minus_low, double plus_high);
+  // The bounds on s(i) ∓ f u(i) of an undecided step i under `bounds`.
+  void UndecidedSpeedBounds(int i, const Bounds& bounds, double* minus_low, double* plus_high) const;
   // Rows R1, R2 of an undecided step i: the step's bounds on s(i) ∓ f u(i).
   void SetUndecidedRows(int i);
   bool Satisfies(int j, const StepOption& option, const Bounds& bounds, const Eigen::VectorXd& x) const;
@@ -111,7 +149,8 @@ class DisjunctiveSearch {
   double Bound(double qp_objective, int lanes_used, int forced_after) const;
   // A second lower bound for a child at depth j that is not yet cut off (see its comment in the .cc):
   // the QP with the Lagrangian lane terms of its undecided steps; -inf when it cannot cut.
-  double LaneTermBound(int j, const StepOption& option, const Node& child, const Node& parent);
+  // `option`: the child's option at step j; nullptr for a half of a split at depth j.
+  double LaneTermBound(int j, const StepOption* option, const Node& child, const Node& parent);
   double PruneLevel() const;
   bool LimitReached();
 
@@ -124,6 +163,8 @@ class DisjunctiveSearch {
   std::vector<std::vector<int>> order_;       // per depth: children in visiting order
   std::vector<double> lane_weight_, lane_top_;  // per step: λ_j and a_j of LaneTermBound
   std::vector<int> path_;                     // chosen option per step (index j)
+  std::vector<int> lanes_;                    // workspace of TryRelaxationPlan
+  std::vector<char> speed_row_live_;          // per extra row: its coefficients are set (SetSpeedRows)
   const Deadline* deadline_ = nullptr;
   SearchResult result_;
   double pruned_min_ = std::numeric_limits<double>::infinity();  // least bound cut off

@@ -51,3 +51,9 @@ overtake_add_test(bnb_joint_reach_test
   SOURCES joint_reach_test.cc
   LIBS overtake::solvers overtake::bnb overtake::test_support
   LABELS unit TIMEOUT 120)
+
+# bnb's search order: node-limited runs reproducible, their plan and bound around the optimum.
+overtake_add_test(bnb_search_test
+  SOURCES bnb_search_test.cc
+  LIBS overtake::solvers overtake::test_support
+  LABELS unit TIMEOUT 120)

@@ -69,6 +69,10 @@ TEST(ExactSlice, BnbIsNeverWorseThanEnumerationOnHardScenes) {
            // A closed-loop scene (paper profile, single, flow 12, seed 2, 157.5 s) whose optimum, a
            // return to the oncoming lane at step 11, a root presolve once cut (-183.23 for -183.78).
            Scene{"tests/backends/data/joint-reach-cut-single-12-t00157500_cav.ba.1_paper.json", 3},
+           // The scenes of the closed-loop hard sets where bnb splits most (a return to the own
+           // lane between two oncoming blocks in the first).
+           Scene{"data/dense/hard-paper/single-12-t00513000_cav.ba.21_paper.json", 4},
+           Scene{"data/dense/hard-safe/cooperative-12-t00182000_cav.ba.7_pass.json", 2},
        }) {
     const char* file = scene.file;
     SCOPED_TRACE(file);
