@@ -21,13 +21,7 @@ sim=()
 for flow in 8 10 12 14; do
   for mode in single cooperative global; do
     group="$mode-$flow"
-    if [ ! -f "$work/runs/$group/metrics.json" ]; then
-      rm -rf "$work/inst/$group"
-      "$bin/overtake" simulate --quiet --config experiments/configs/paper.toml --set sim.duration=600 \
-        --set sim.warmup=100 --set sim.seed=7 --set traffic.flow="$flow" --set cav.mode="$mode" \
-        --set sim.trajectory_interval=0 --out "$work/runs/$group" \
-        --dump-instances "$work/inst/$group" --dump-every 7 > /dev/null
-    fi
+    scripts/closed_loop_dump.sh "$bin" "$work" "$group" 7 7 --set traffic.flow="$flow" --set cav.mode="$mode"
     find "$work/inst/$group" -name '*.json' | sort | xargs "$bin/overtake" solve --backend bnb --set solver.bnb.time_limit_ms=60000 \
       > "$work/solved/$group.jsonl"
     sim+=("$work/solved/$group.jsonl")

@@ -19,13 +19,8 @@ for profile in safe paper; do
   for flow in 8 10 12 14; do
     for mode in single cooperative global; do
       group="$profile/$mode-$flow"
-      if [ ! -f "$work/runs/$group/metrics.json" ]; then
-        rm -rf "$work/inst/$group"
-        nice -n 10 "$bin/overtake" simulate --quiet --config experiments/configs/paper.toml --set sim.duration=600 \
-          --set sim.warmup=100 --set sim.seed=11 --set traffic.flow="$flow" --set cav.mode="$mode" \
-          --set control.profile="$profile" --set sim.trajectory_interval=0 --out "$work/runs/$group" \
-          --dump-instances "$work/inst/$group" --dump-every 3 > /dev/null
-      fi
+      nice -n 10 scripts/closed_loop_dump.sh "$bin" "$work" "$group" 11 3 --set traffic.flow="$flow" \
+        --set cav.mode="$mode" --set control.profile="$profile"
       mkdir -p "$work/solved/$profile"
       out="$work/solved/$profile/$mode-$flow.jsonl"
       if [ ! -s "$out" ]; then

@@ -87,10 +87,9 @@ double DisjunctiveSearch::LaneTermBound(int j, const StepOption* option, const N
   double constant = 0.0;
   for (int m = 1; m <= horizon; ++m) constant -= lane_weight_[m] * lane_top_[m];
   model_->SetPositionCosts(lane_weight_);
-  // The child's rows, then the parent's again (a split's halves differ from it after step j only).
-  if (option != nullptr) SetRows(j, option, child.bounds); else SetRows(j + 1, nullptr, child.bounds);
+  SetChildRows(j, option, child.bounds);
   const NodeQpResult& r = SolveQp(&child.working_set);
-  SetRows(option != nullptr ? j : j + 1, nullptr, parent.bounds);
+  SetParentRows(j, option, parent.bounds);
   model_->ClearPositionCosts();  // a second QP at the same node: it does not count as a node
   if (r.status == qp::QpStatus::kInfeasible) return kInf;
   if (r.status != qp::QpStatus::kOptimal) return -kInf;  // no bound from it; the usual one stands
@@ -117,19 +116,7 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
   b->low[j] = std::max(b->low[j], option.range_low - kPropagationSlack);
   b->high[j] = std::min(b->high[j], option.range_high + kPropagationSlack);
   if (b->low[j] > b->high[j]) return false;
-  double low = 0.0, high = 0.0;
-  bool own_lane = false;
-  // Narrows step i to the options of step i within [lo, hi] (and its bounds); false when none is left.
-  auto tighten = [&](int i, double lo, double hi) {
-    if (!Snap(i, b->oncoming[i], std::max(b->low[i], lo), std::min(b->high[i], hi), &low, &high, &own_lane)) return false;
-    b->low[i] = std::max(b->low[i], low - kPropagationSlack);
-    b->high[i] = std::min(b->high[i], high + kPropagationSlack);
-    return true;
-  };
-  // Forward: s(i) in [L(i-1) + advance_min(i), U(i-1) + advance_max(i)].
-  for (int i = j + 1; i <= horizon; ++i)
-    if (!tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i]))
-      return false;  // no option qualified
+  if (!SweepForward(j + 1, b)) return false;  // no option qualified
   // The states (s(j), u(j)) of the node's own path (joint_reach.h): every plan below the node
   // has x(j) in conv(F X(j-1) ⊕ W) ∩ O(j, option) for the parent's states X(j-1), so an empty
   // set proves the node empty and its positions bound s(j).
@@ -144,24 +131,51 @@ bool DisjunctiveSearch::Narrow(int j, const StepOption& option, const ReachPolyg
     b->minus_low = e.minus_low - kPropagationSlack;
     b->plus_high = e.plus_high + kPropagationSlack;
   }
-  // Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)] too, so that a
-  // later step's narrow options (the pass problem's place ahead of the leader at H) move the
-  // steps before it (beside the leader: forced into the oncoming lane).
-  for (int i = horizon - 1; i >= j + 1; --i)
-    if (!tighten(i, b->low[i + 1] - options_.advance_max[i + 1], b->high[i + 1] - options_.advance_min[i + 1]))
-      return false;
+  // Backward too, so that a later step's narrow options (the pass problem's place ahead of the
+  // leader at H) move the steps before it (beside the leader: forced into the oncoming lane).
+  if (!SweepBackward(j + 1, b)) return false;
   if (j >= 1 && j < horizon) {  // the chosen option's own step (step 0 is fixed)
     b->low[j] = std::max(b->low[j], b->low[j + 1] - options_.advance_max[j + 1]);
     b->high[j] = std::min(b->high[j], b->high[j + 1] - options_.advance_min[j + 1]);
     if (b->low[j] > b->high[j] + kPropagationSlack) return false;
   }
+  Recount(j, b);
+  return true;
+}
+
+// Forward: s(i) in [L(i-1) + advance_min(i), U(i-1) + advance_max(i)], i = from..H.
+bool DisjunctiveSearch::SweepForward(int from, Bounds* b) const {
+  for (int i = from; i <= instance_.horizon; ++i)
+    if (!Tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i], b)) return false;
+  return true;
+}
+
+// Backward: s(i) in [L(i+1) - advance_max(i+1), U(i+1) - advance_min(i+1)], i = H-1 down to `to`.
+bool DisjunctiveSearch::SweepBackward(int to, Bounds* b) const {
+  for (int i = instance_.horizon - 1; i >= to; --i)
+    if (!Tighten(i, b->low[i + 1] - options_.advance_max[i + 1], b->high[i + 1] - options_.advance_min[i + 1], b))
+      return false;
+  return true;
+}
+
+bool DisjunctiveSearch::Tighten(int i, double lo, double hi, Bounds* b) const {
+  double low = 0.0, high = 0.0;
+  bool own_lane = false;
+  if (!Snap(i, b->oncoming[i], std::max(b->low[i], lo), std::min(b->high[i], hi), &low, &high, &own_lane)) return false;
+  b->low[i] = std::max(b->low[i], low - kPropagationSlack);
+  b->high[i] = std::min(b->high[i], high + kPropagationSlack);
+  return true;
+}
+
+void DisjunctiveSearch::Recount(int depth, Bounds* b) const {
+  double low = 0.0, high = 0.0;
+  bool own_lane = false;
   b->forced_after = 0;
-  for (int i = j + 1; i <= horizon; ++i) {
+  for (int i = depth + 1; i <= instance_.horizon; ++i) {
     Snap(i, b->oncoming[i], b->low[i], b->high[i], &low, &high, &own_lane);
     b->forced_after += own_lane ? 0 : 1;
     UndecidedSpeedBounds(i, *b, &b->speed_low[i], &b->speed_high[i]);
   }
-  return true;
 }
 
 void DisjunctiveSearch::SetSpeedRows(int i, double minus_low, double plus_high) {
@@ -354,28 +368,57 @@ bool DisjunctiveSearch::FindSplit(int depth, const Node& node, SplitPoint* split
 }
 
 bool DisjunctiveSearch::Repropagate(int depth, int from, Bounds* b) {
-  const int horizon = instance_.horizon;
-  double low = 0.0, high = 0.0;
-  bool own_lane = false;
-  auto tighten = [&](int i, double lo, double hi) {
-    if (!Snap(i, b->oncoming[i], std::max(b->low[i], lo), std::min(b->high[i], hi), &low, &high, &own_lane)) return false;
-    b->low[i] = std::max(b->low[i], low - kPropagationSlack);
-    b->high[i] = std::min(b->high[i], high + kPropagationSlack);
-    return true;
-  };
-  if (!tighten(from, -kInf, kInf)) return false;
-  for (int i = from + 1; i <= horizon; ++i)
-    if (!tighten(i, b->low[i - 1] + options_.advance_min[i], b->high[i - 1] + options_.advance_max[i])) return false;
-  for (int i = horizon - 1; i >= depth + 1; --i)
-    if (!tighten(i, b->low[i + 1] - options_.advance_max[i + 1], b->high[i + 1] - options_.advance_min[i + 1]))
+  if (!Tighten(from, -kInf, kInf, b) || !SweepForward(from + 1, b) || !SweepBackward(depth + 1, b)) return false;
+  Recount(depth, b);
+  return true;
+}
+
+bool DisjunctiveSearch::Evaluate(int j, const StepOption* option, const Node& parent, Node* c) {
+  ++result_.stats.nodes_explored;
+  // The child's QP optimum is at least the parent's: its lane terms alone may prune it.
+  c->bound = Bound(parent.qp_objective, c->lanes_used, c->bounds.forced_after);
+  if (c->bound >= PruneLevel()) {
+    pruned_min_ = std::min(pruned_min_, c->bound);
+    return false;
+  }
+  const bool inherits = option != nullptr ? Satisfies(j, *option, c->bounds, parent.x) : WithinBounds(j, c->bounds, parent.x);
+  if (inherits) {
+    ++result_.stats.nodes_inherited;
+    c->x = parent.x;
+    c->working_set = parent.working_set;
+    c->qp_objective = parent.qp_objective;
+  } else {
+    SetChildRows(j, option, c->bounds);
+    const NodeQpResult& r = SolveQp(&parent.working_set);
+    SetParentRows(j, option, parent.bounds);
+    if (r.status == qp::QpStatus::kInfeasible) return false;
+    if (r.status != qp::QpStatus::kOptimal) {
+      result_.certified = false;
+      result_.message = "a node QP stopped: " + r.message;
       return false;
-  b->forced_after = 0;
-  for (int i = depth + 1; i <= horizon; ++i) {
-    Snap(i, b->oncoming[i], b->low[i], b->high[i], &low, &high, &own_lane);
-    b->forced_after += own_lane ? 0 : 1;
-    UndecidedSpeedBounds(i, *b, &b->speed_low[i], &b->speed_high[i]);
+    }
+    c->x = r.x;
+    c->working_set = r.working_set;
+    c->qp_objective = r.objective;
+  }
+  c->bound = Bound(c->qp_objective, c->lanes_used, c->bounds.forced_after);
+  if (c->bound < PruneLevel()) c->bound = std::max(c->bound, LaneTermBound(j, option, *c, parent));
+  if (c->bound >= PruneLevel()) {
+    pruned_min_ = std::min(pruned_min_, c->bound);
+    return false;
   }
   return true;
+}
+
+void DisjunctiveSearch::SetChildRows(int j, const StepOption* option, const Bounds& bounds) {
+  if (option != nullptr)
+    SetRows(j, option, bounds);
+  else
+    SetRows(j + 1, nullptr, bounds);
+}
+
+void DisjunctiveSearch::SetParentRows(int j, const StepOption* option, const Bounds& bounds) {
+  SetRows(option != nullptr ? j : j + 1, nullptr, bounds);
 }
 
 // A node's relaxation holds s(i) of an undecided step i only to the hull [L(i), U(i)] of the
@@ -427,38 +470,7 @@ bool DisjunctiveSearch::Split(int depth, const Node& node) {
       c.bounds.oncoming[step] = 1;
     }
     if (!Repropagate(depth, step, &c.bounds)) continue;
-    ++result_.stats.nodes_explored;
-    c.bound = Bound(node.qp_objective, c.lanes_used, c.bounds.forced_after);
-    if (c.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, c.bound);
-      continue;
-    }
-    if (WithinBounds(depth, c.bounds, node.x)) {
-      ++result_.stats.nodes_inherited;
-      c.x = node.x;
-      c.working_set = node.working_set;
-      c.qp_objective = node.qp_objective;
-    } else {
-      SetRows(depth + 1, nullptr, c.bounds);
-      const NodeQpResult& r = SolveQp(&node.working_set);
-      SetRows(depth + 1, nullptr, node.bounds);
-      if (r.status == qp::QpStatus::kInfeasible) continue;
-      if (r.status != qp::QpStatus::kOptimal) {
-        result_.certified = false;
-        result_.message = "a node QP stopped: " + r.message;
-        continue;
-      }
-      c.x = r.x;
-      c.working_set = r.working_set;
-      c.qp_objective = r.objective;
-    }
-    c.bound = Bound(c.qp_objective, c.lanes_used, c.bounds.forced_after);
-    if (c.bound < PruneLevel()) c.bound = std::max(c.bound, LaneTermBound(depth, nullptr, c, node));
-    if (c.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, c.bound);
-      continue;
-    }
-    open[side] = true;
+    open[side] = Evaluate(depth, nullptr, node, &c);
   }
   int order[3] = {0, 1, 2};
   std::stable_sort(order, order + count, [&](int a, int b) {
@@ -472,9 +484,9 @@ bool DisjunctiveSearch::Split(int depth, const Node& node) {
       pruned_min_ = std::min(pruned_min_, c.bound);
       continue;
     }
-    SetRows(depth + 1, nullptr, c.bounds);
+    SetChildRows(depth, nullptr, c.bounds);
     Dive(depth, c);
-    SetRows(depth + 1, nullptr, node.bounds);
+    SetParentRows(depth, nullptr, node.bounds);
   }
   return true;
 }
@@ -556,39 +568,8 @@ void DisjunctiveSearch::Dive(int depth, const Node& node) {
     Node& c = child.node;
     c.bounds = node.bounds;
     if (!Narrow(j, option, node.reach, &c.bounds, &c.reach)) continue;  // no plan below: pruned without a QP
-    ++result_.stats.nodes_explored;
     c.lanes_used = node.lanes_used + option.lane;
-    // The child's QP optimum is at least the parent's: its lane terms alone may prune it.
-    c.bound = Bound(node.qp_objective, c.lanes_used, c.bounds.forced_after);
-    if (c.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, c.bound);
-      continue;
-    }
-    if (Satisfies(j, option, c.bounds, node.x)) {
-      ++result_.stats.nodes_inherited;
-      c.x = node.x;
-      c.working_set = node.working_set;
-      c.qp_objective = node.qp_objective;
-    } else {
-      SetRows(j, &option, c.bounds);
-      const NodeQpResult& r = SolveQp(&node.working_set);
-      SetRows(j, nullptr, node.bounds);
-      if (r.status == qp::QpStatus::kInfeasible) continue;
-      if (r.status != qp::QpStatus::kOptimal) {
-        result_.certified = false;
-        result_.message = "a node QP stopped: " + r.message;
-        continue;
-      }
-      c.x = r.x;
-      c.working_set = r.working_set;
-      c.qp_objective = r.objective;
-    }
-    c.bound = Bound(c.qp_objective, c.lanes_used, c.bounds.forced_after);
-    if (c.bound < PruneLevel()) c.bound = std::max(c.bound, LaneTermBound(j, &option, c, node));
-    if (c.bound >= PruneLevel()) {
-      pruned_min_ = std::min(pruned_min_, c.bound);
-      continue;
-    }
+    if (!Evaluate(j, &option, node, &c)) continue;
     ++count;
   }
   // Visit in increasing bound; ties keep option order (deterministic).

@@ -120,6 +120,14 @@ class DisjunctiveSearch {
   // the largest option end under s(i) (own-lane option end for a lane split), `above` the least
   // start over it. False when every such s(i) lies in an own-lane option or the step is forced.
   bool FindSplit(int depth, const Node& node, SplitPoint* split) const;
+  // Evaluates a node *c below `parent` (bounds and lanes_used set, counted as a node): the
+  // child of `option` at step j, or (option == nullptr) a part of a split of `parent` at depth j.
+  // Its QP (or the parent's optimum where that meets its rows), its bound and the lane-term
+  // bound; false when it is cut off (recorded in pruned_min_), infeasible or its QP stopped.
+  bool Evaluate(int j, const StepOption* option, const Node& parent, Node* c);
+  // The rows of such a node, and the parent's again.
+  void SetChildRows(int j, const StepOption* option, const Bounds& bounds);
+  void SetParentRows(int j, const StepOption* option, const Bounds& bounds);
   // Whether x meets the rows of every step after depth under `bounds` (positions, s ∓ f u).
   bool WithinBounds(int depth, const Bounds& bounds, const Eigen::VectorXd& x) const;
   // Propagates the bounds of step `from` (an undecided step after `depth`) forward to H and
@@ -130,6 +138,14 @@ class DisjunctiveSearch {
   // `from` of the parent's path at step j - 1 (sets `reach` to the child's at step j; j = 0: the
   // start, `from` unused); false when some step is left without a reachable option.
   bool Narrow(int j, const StepOption& option, const ReachPolygon& from, Bounds* bounds, ReachPolygon* reach);
+  // The one-step advance bounds swept forward over the steps from..H, and backward over H-1..to;
+  // false when some step is left without an option.
+  bool SweepForward(int from, Bounds* bounds) const;
+  bool SweepBackward(int to, Bounds* bounds) const;
+  // Narrows L(i), U(i) to the hull of step i's options within [lo, hi] (Snap); false when none is.
+  bool Tighten(int i, double lo, double hi, Bounds* bounds) const;
+  // The forced steps after depth and the bounds on s ∓ f u of the undecided steps, from `bounds`.
+  void Recount(int depth, Bounds* bounds) const;
   // The hull [low, high] of step i's options within [lo, hi] (each option's range clipped to
   // it), and whether an own-lane option is among them; false when none is.
   bool Snap(int i, bool oncoming_only, double lo, double hi, double* low, double* high, bool* own_lane) const;
