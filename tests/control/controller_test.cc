@@ -54,7 +54,7 @@ class FakeBackend : public solvers::Backend {
 
 TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
   ControlSettings settings;
-  const int accel_horizon = CavSettings{}.accel_horizon;
+  const int accel_horizon = 4;  // the slope projected over 4 steps (cav.accel_horizon), so that it shows
   settings.cautious_leaders = false;  // the paper's prediction for every vehicle
   const VehicleState ego = Veh("cav", kBackward, 1500, 15, false, true);  // s = 500
   const Frame frame{kBackward, kL};
@@ -88,7 +88,7 @@ TEST(InstanceBuilder, OwnFrameWithPredictionsAndRoadEnd) {
 // >= 1 s, and the CAV hit it. The oncoming lane is now blocked in such an instance.
 TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
   ControlSettings settings;
-  const int accel_horizon = CavSettings{}.accel_horizon;
+  const int accel_horizon = 4;  // the slope projected over 4 steps (cav.accel_horizon), so that it shows
   const Frame frame{kForward, kL};
   const VehicleState ego = Veh("cav", kForward, 1496.5, 20, false, true);
   const std::vector<Track> known = {TrackOf(Veh("stopped", kForward, 1551.7, 0.005), 0, {0.4, 0.1, 0.01, 0.005}),
@@ -141,7 +141,7 @@ TEST(InstanceBuilder, HaltedLeaderBlocksTheOncomingLane) {
 // braked. Own-lane leaders are not predicted to accelerate; other vehicles keep the slope.
 TEST(InstanceBuilder, OwnLaneLeadersAreNotPredictedToAccelerate) {
   ControlSettings settings;
-  const int accel_horizon = CavSettings{}.accel_horizon;
+  const int accel_horizon = 4;  // the slope projected over 4 steps (cav.accel_horizon), so that it shows
   const Frame frame{kForward, kL};
   const VehicleState ego = Veh("cav", kForward, 400, 15, false, true);
   const std::vector<Track> known = {TrackOf(Veh("lead", kForward, 430, 10), 0, {7, 8, 9, 10}),
