@@ -275,6 +275,25 @@ TEST(SafeControllerScenes, PullOutAfterAnOncomingHdvIsNotAborted) {
   ExpectOneDecisivePass("pull_out_oncoming", {Cav(50, 12), Hdv("ab", 120, 6), Hdv("ba", 1750, 10)});
 }
 
+// 4c. A platoon whose gaps are too short to return into (issue 21): three HDVs at 8 m/s, 16 m
+// apart front to front (11 m bumper gaps, less than the 17 m the return needs on each side),
+// ahead of a CAV at 12 m/s. The pass plan returns ahead of the whole platoon or does not start,
+// so the CAV passes all three in one attempt; with an oncoming HDV 300 m ahead it waits for it.
+// Measured (safe, global): free lane: 1 attempt at 4.6 s, 6 s long, passed 3, 0 conflicts (min
+// TTC 2.05 s); oncoming HDV: 1 attempt at 19.1 s, passed 3, 0 conflicts. The paper's profile on
+// the free lane passes the three too but returns 1.13 s of TTC in front of the last one (1
+// own-lane conflict): the conflict assertion fails.
+TEST(SafeControllerScenes, APlatoonWithGapsTooShortToReturnIntoIsPassedInOneAttempt) {
+  const std::vector<std::string> platoon = {Cav(50, 12), Hdv("ab", 110, 8), Hdv("ab", 126, 8), Hdv("ab", 142, 8)};
+  ExpectOneDecisivePass("platoon", platoon);
+  EXPECT_EQ(Events("platoon")[0].at("passed"), "3");
+  ExpectOneDecisivePass("platoon_oncoming", Concat(platoon, {Hdv("ba", 1650, 10)}));
+  const auto waited = Events("platoon_oncoming");
+  ASSERT_EQ(waited.size(), 1u);
+  EXPECT_EQ(waited[0].at("passed"), "3");
+  EXPECT_GT(std::stod(waited[0].at("start_s")), 15.0);  // after the oncoming HDV went by
+}
+
 // 5. Regression: paper.toml at 12 veh/min/dir for 600 s (warm-up 120 s), global mode (as fast
 // as cooperative: ~5.5 s wall each on the loaded 2-core machine; cooperative makes 1 attempt in
 // 600 s, global 15, so global exercises the controller). The issue's targets: 0 CAV
