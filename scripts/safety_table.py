@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
 """The safety table (docs/safety.md) from the run folders of the safety sweeps.
 
-usage: safety_table.py SWEEP_DIR [SWEEP_DIR ...]   (e.g. out/safety out/safety-paper)
+usage: safety_table.py [--targets safety|passes] [--seeds 1,2,3] SWEEP_DIR [SWEEP_DIR ...]
+       (e.g. out/safety out/safety-paper; or an MPC sweep beside a sweep with the baselines)
 
-Reads SWEEP_DIR/runs/*/metrics.json and timing.json, groups the runs by (flow, mode, profile)
-and prints a Markdown table: mean over seeds with a 95 % t-interval half-width (n >= 2), and
-then the issue's targets per flow, each marked met or missed with the numbers.
+Reads SWEEP_DIR/runs/*/metrics.json and timing.json (only the runs of --seeds, if given), groups
+the runs by (flow, mode, profile) and prints a Markdown table: mean over seeds with a 95 %
+t-interval half-width (n >= 2), and then the targets per flow, each marked met or missed with the
+numbers: `safety` (issue 10: no collisions, standoffs, teleports or caused hard brakes, short
+aborts <= 2 %, conflicts and CAV speed against sumo-lc2013, HDV speed >= 98 % of no-overtake's,
+success ratio >= 0.8) or `passes` (issue 21: the same safety counts at 0, HDV speed within 1 % of
+no-overtake's, and for global mode CAV speed and successes per CAV at least sumo-lc2013's,
+conflicts at most half of its, success ratio >= 0.9).
 """
+import argparse
 import json
 import math
 import pathlib
@@ -17,6 +24,7 @@ T95 = {2: 12.706, 3: 4.303, 4: 3.182, 5: 2.776, 6: 2.571, 7: 2.447, 8: 2.365, 9:
 
 COLUMNS = [  # (header, key in metrics.json or timing:..., format)
     ("attempts/CAV", "attempts_per_cav", "{:.2f}"),
+    ("successes/CAV", "successes_per_cav", "{:.2f}"),
     ("success", "success_ratio", "{:.2f}"),
     ("CAV m/s", "mean_speed_cav", "{:.2f}"),
     ("HDV m/s", "mean_speed_hdv", "{:.2f}"),
@@ -55,7 +63,12 @@ def cell(values, fmt):
     return fmt.format(mean) + " ± " + fmt.format(half)
 
 
-def load(dirs):
+def setting(config, key):
+    """A top-level `key = number` of a run's config.toml (flow, seed: each once in its table)."""
+    return next(float(l.split("=")[1]) for l in config.splitlines() if l.strip().startswith(key + " ="))
+
+
+def load(dirs, seeds=None):
     groups = {}
     for d in dirs:
         for folder in sorted(pathlib.Path(d, "runs").glob("*")):
@@ -65,7 +78,9 @@ def load(dirs):
             except (OSError, ValueError):
                 continue
             config = (folder / "config.toml").read_text()
-            flow = next(float(l.split("=")[1]) for l in config.splitlines() if l.strip().startswith("flow ="))
+            if seeds and setting(config, "seed") not in seeds:
+                continue
+            flow = setting(config, "flow")
             mode = metrics.get("mode")
             profile = metrics.get("profile", "paper")
             label = mode if mode in ("sumo-lc2013", "no-overtake") else f"{mode} ({profile})"
@@ -79,8 +94,76 @@ def mean_of(groups, flow, label, key):
     return statistics.fmean(xs) if xs else None
 
 
+def safety_notes(runs, max_short_aborts):
+    """The safety counts of the issues' targets that are not 0 (summed over the seeds), and the
+    short aborts above `max_short_aborts` of the attempts."""
+    totals = {k: sum(value(r, k) or 0 for r in runs) for k in
+              ("cav_collisions", "standoffs", "teleports", "hdv_hard_brakes_cav_caused", "short_aborts", "attempts")}
+    bad = [f"{k} {v:g} in {len(runs)} runs" for k, v in totals.items()
+           if k not in ("attempts", "short_aborts") and v > 0]
+    if totals["attempts"] and totals["short_aborts"] / totals["attempts"] > max_short_aborts:
+        bad.append(f"short aborts {totals['short_aborts'] / totals['attempts']:.1%}")
+    return bad
+
+
+def safety_targets(groups, flow, mode, label):
+    """Issue 10's targets of one mode at one flow."""
+    bad = safety_notes(groups[(flow, label)], 0.02)
+    conflicts = mean_of(groups, flow, label, "conflicts")
+    lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
+    if conflicts is not None and lc_conflicts is not None and conflicts > lc_conflicts:
+        bad.append(f"conflicts {conflicts:.1f} > sumo-lc2013 {lc_conflicts:.1f}")
+    cav = mean_of(groups, flow, label, "mean_speed_cav")
+    lc = mean_of(groups, flow, "sumo-lc2013", "mean_speed_cav")
+    if cav is not None and lc is not None and cav < lc:
+        bad.append(f"CAV speed {cav:.2f} < sumo-lc2013 {lc:.2f}")
+    hdv = mean_of(groups, flow, label, "mean_speed_hdv")
+    ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
+    if hdv is not None and ref and hdv < 0.98 * ref:
+        bad.append(f"HDV speed {hdv:.2f} < 98 % of no-overtake {ref:.2f}")
+    ratio = mean_of(groups, flow, label, "success_ratio")
+    if mode != "single" and ratio is not None and ratio < 0.8:
+        bad.append(f"success ratio {ratio:.3f} < 0.8")
+    return bad
+
+
+def pooled_ratio(groups, flow, label):
+    runs = groups.get((flow, label), [])
+    attempts = sum(value(r, "attempts") or 0 for r in runs)
+    return sum(value(r, "successes") or 0 for r in runs) / attempts if attempts else None
+
+
+def pass_targets(groups, flow, mode, label):
+    """Issue 21's targets of one mode at one flow (global mode against sumo-lc2013 too)."""
+    bad = safety_notes(groups[(flow, label)], 0.02)
+    hdv = mean_of(groups, flow, label, "mean_speed_hdv")
+    ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
+    if hdv is not None and ref and hdv < 0.99 * ref:
+        bad.append(f"HDV speed {hdv:.2f} < 99 % of no-overtake {ref:.2f}")
+    if mode != "global":
+        return bad
+    for key, name, factor in (("mean_speed_cav", "CAV speed", 1.0), ("successes_per_cav", "successes/CAV", 1.0)):
+        own, lc = mean_of(groups, flow, label, key), mean_of(groups, flow, "sumo-lc2013", key)
+        if own is not None and lc is not None and own < factor * lc:
+            bad.append(f"{name} {own:.2f} < sumo-lc2013 {lc:.2f}")
+    conflicts = mean_of(groups, flow, label, "conflicts")
+    lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
+    if conflicts is not None and lc_conflicts is not None and conflicts > 0.5 * lc_conflicts:
+        bad.append(f"conflicts {conflicts:.1f} > half of sumo-lc2013's {lc_conflicts:.1f}")
+    ratio = pooled_ratio(groups, flow, label)
+    if ratio is not None and ratio < 0.9:
+        bad.append(f"success ratio {ratio:.3f} < 0.9")
+    return bad
+
+
 def main():
-    groups = load(sys.argv[1:])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--targets", choices=("safety", "passes"), default="safety")
+    parser.add_argument("--seeds", help="comma-separated seeds to keep (default: all)")
+    parser.add_argument("dirs", nargs="+", metavar="SWEEP_DIR")
+    args = parser.parse_args()
+    seeds = {float(x) for x in args.seeds.split(",")} if args.seeds else None
+    groups = load(args.dirs, seeds)
     order = ["single (safe)", "cooperative (safe)", "global (safe)", "sumo-lc2013", "no-overtake",
              "single (paper)", "cooperative (paper)", "global (paper)"]
     print("| flow | mode | seeds | " + " | ".join(h for h, _, _ in COLUMNS) + " |")
@@ -94,36 +177,16 @@ def main():
             cells = [cell([value(r, k) for r in runs], fmt) for _, k, fmt in COLUMNS]
             print(f"| {flow:g} | {label} | {len(runs)} | " + " | ".join(cells) + " |")
     print()
-    print("Targets (safe profile; counts summed over the seeds, the rest means over seeds):")
+    print("Targets (safe profile; counts summed over the seeds, success ratios pooled for `passes`, "
+          "the rest means over seeds):")
+    targets = safety_targets if args.targets == "safety" else pass_targets
     for flow in flows:
         notes = []
         for mode in ("single", "cooperative", "global"):
             label = f"{mode} (safe)"
             if (flow, label) not in groups:
                 continue
-            runs = groups[(flow, label)]
-            totals = {k: sum(value(r, k) or 0 for r in runs) for k in
-                      ("cav_collisions", "standoffs", "teleports", "hdv_hard_brakes_cav_caused", "short_aborts",
-                       "attempts")}
-            bad = [f"{k} {v:g} in {len(runs)} runs" for k, v in totals.items()
-                   if k != "attempts" and k != "short_aborts" and v > 0]
-            if totals["attempts"] and totals["short_aborts"] / totals["attempts"] > 0.02:
-                bad.append(f"short aborts {totals['short_aborts'] / totals['attempts']:.1%}")
-            conflicts = mean_of(groups, flow, label, "conflicts")
-            lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
-            if conflicts is not None and lc_conflicts is not None and conflicts > lc_conflicts:
-                bad.append(f"conflicts {conflicts:.1f} > sumo-lc2013 {lc_conflicts:.1f}")
-            cav = mean_of(groups, flow, label, "mean_speed_cav")
-            lc = mean_of(groups, flow, "sumo-lc2013", "mean_speed_cav")
-            if cav is not None and lc is not None and cav < lc:
-                bad.append(f"CAV speed {cav:.2f} < sumo-lc2013 {lc:.2f}")
-            hdv = mean_of(groups, flow, label, "mean_speed_hdv")
-            ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
-            if hdv is not None and ref and hdv < 0.98 * ref:
-                bad.append(f"HDV speed {hdv:.2f} < 98 % of no-overtake {ref:.2f}")
-            ratio = mean_of(groups, flow, label, "success_ratio")
-            if mode != "single" and ratio is not None and ratio < 0.8:
-                bad.append(f"success ratio {ratio:.3f} < 0.8")
+            bad = targets(groups, flow, mode, label)
             notes.append(f"{mode}: " + ("met" if not bad else "missed (" + "; ".join(bad) + ")"))
         print(f"- flow {flow:g}: " + " · ".join(notes))
 
