@@ -30,7 +30,7 @@ struct CavSettings {
   double v2v_delay = 0.0;            // message age, s (rounded to controller periods)
   double v2v_loss = 0.0;             // probability that a message is lost, 0..1
   int memory = 4;                    // velocity memory: samples (one per Ts) for the slope
-  int accel_horizon = 1;             // H_a: steps the slope is projected, then held (not in the paper; docs/decisions/sim.md)
+  int accel_horizon = 4;             // H_a: steps the slope is projected, then held (not in the paper; the safe profile's default is 1, sim/settings.cc)
   double length = 5.0;               // CAV length, m
   double track_timeout = 2.0;        // an occluded track is kept (dead reckoning) this long, s
   double unseen_speed = 20.0;        // speed assumed for a vehicle nobody sees (safe profile: sight distance), m/s

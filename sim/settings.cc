@@ -79,7 +79,6 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   v.v2v_delay = c.Number("cav.v2v_delay", v.v2v_delay);
   v.v2v_loss = c.Number("cav.v2v_loss", v.v2v_loss);
   v.memory = c.Integer("cav.memory", v.memory);
-  v.accel_horizon = c.Integer("cav.accel_horizon", v.accel_horizon);
   v.length = c.Number("cav.length", v.length);
   v.track_timeout = c.Number("cav.track_timeout", v.track_timeout);
   v.unseen_speed = c.Number("cav.unseen_speed", v.unseen_speed);
@@ -138,6 +137,10 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   sel.own_followers = c.Integer("control.selection.own_followers", sel.own_followers);
   sel.oncoming_leaders = c.Integer("control.selection.oncoming_leaders", oncoming_default);
   sel.oncoming_followers = c.Integer("control.selection.oncoming_followers", sel.oncoming_followers);
+  // H_a by profile (docs/decisions/sim.md, "Why passes fail"): the safe profile projects the slope
+  // one step (its passes failed on the noise of a longer projection; its shield keeps the distance
+  // to a braking leader), the paper's profile four (without a shield it needs the braking foreseen).
+  v.accel_horizon = c.Integer("cav.accel_horizon", k.profile == control::Profile::kSafe ? 1 : v.accel_horizon);
   control::SafetyModel& m = k.safety;
   m.ego_brake = c.Number("control.safety.ego_brake", -k.limits.a_min);
   m.leader_brake = c.Number("control.safety.leader_brake", m.leader_brake);

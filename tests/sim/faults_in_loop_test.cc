@@ -43,8 +43,12 @@ TEST(FaultsInLoop, FailingAndTimedOutSolvesFallBackToTheBrakingRule) {
     EXPECT_GT(failures, 0) << mode;
     EXPECT_GT(m["faults"]["solver_timeouts"].get<long>(), 0) << mode;
     // A failed decision has no plan from any solve, the fallback's re-solve included: each
-    // one ends in the braking rule (timeouts may still return a plan found by then).
-    EXPECT_GE(m["fallbacks_by_kind"]["brake"].get<long>(), failures) << mode;
+    // one ends in the previous plan (stage 0, while it is still feasible) or the braking rule,
+    // never in a relaxed plan; a timed-out solve may still return the plan found by then (bnb
+    // tries its root relaxation's plan first), so timeouts add to neither.
+    const nlohmann::json& by_kind = m["fallbacks_by_kind"];
+    EXPECT_GE(by_kind["brake"].get<long>() + by_kind["previous"].get<long>(), failures) << mode;
+    EXPECT_LE(by_kind["relaxed"].get<long>(), m["faults"]["solver_timeouts"].get<long>()) << mode;
     ExpectNoCavCollision(m);
   }
 }

@@ -31,14 +31,18 @@ std::string Plans(bool on) { return std::string("v2v.share_plans=") + (on ? "tru
 // leader alone (with the paper's 3 own-lane leaders it would also brake for the standing HDV
 // it knows over V2V, at the same time as the leader).
 // Measured (cooperative): the leader brakes first at 8.0 s; on regression the follower sees
-// its speed drop one period later and brakes at 8.5 s; on the leader's plan at 8.0 s.
+// its speed drop one period later and brakes at 8.5 s; on the leader's plan at 8.0 s. The
+// regression projects the slope over 4 steps (cav.accel_horizon = 4, the safe profile's default
+// before issue 21): with 1 the follower, seeing only the leader, pulls out beside it at 18 s and
+// SUMO 1.15 aborts in its own opposite-lane arithmetic (MSLaneChanger::computeOvertakingTime,
+// `t >= 0`), so the scene keeps the prediction it was measured with.
 TEST(PlanSharingScenes, FollowerBrakesOnTheLeadersPlanOnePeriodEarlier) {
   const std::vector<std::string> entries = {Hdv("ab", 700, 0), Cav(400, 20), Cav(360, 20)};
   std::map<std::string, double> first[2];
   for (bool on : {false, true}) {
     const std::string name = std::string("braking_leader_") + (on ? "plans" : "regression");
     const nlohmann::json m =
-        Simulate(name, SceneSets(entries, 30, {"control.selection.own_leaders=1", Plans(on)}));
+        Simulate(name, SceneSets(entries, 30, {"control.selection.own_leaders=1", "cav.accel_horizon=4", Plans(on)}));
     ASSERT_FALSE(m.empty());
     ExpectAllPlacedAtStart(ReadTrajectories(name), entries.size());
     EXPECT_EQ(m["cav_collisions"], 0) << m["collisions"].dump();
