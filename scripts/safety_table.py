@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The safety table (docs/safety.md) from the run folders of the safety sweeps.
 
-usage: safety_table.py [--targets safety|passes] [--seeds 1,2,3] SWEEP_DIR [SWEEP_DIR ...]
-       (e.g. out/safety out/safety-paper; or an MPC sweep beside a sweep with the baselines)
+usage: safety_table.py [--targets safety|passes] [--seeds 1,2,3] [--baselines DIR ...] SWEEP_DIR [SWEEP_DIR ...]
+       (e.g. out/safety out/safety-paper; or an MPC sweep with --baselines a sweep whose
+       sumo-lc2013 and no-overtake runs, on the same traffic, are the reference)
 
 Reads SWEEP_DIR/runs/*/metrics.json and timing.json (only the runs of --seeds, if given), groups
 the runs by (flow, mode, profile) and prints a Markdown table: mean over seeds with a 95 %
@@ -68,7 +69,11 @@ def setting(config, key):
     return next(float(l.split("=")[1]) for l in config.splitlines() if l.strip().startswith(key + " ="))
 
 
-def load(dirs, seeds=None):
+BASELINES = ("sumo-lc2013", "no-overtake")
+
+
+def load(dirs, seeds=None, only=None):
+    """Runs of `dirs` grouped by (flow, label); with `only`, just the runs of those modes."""
     groups = {}
     for d in dirs:
         for folder in sorted(pathlib.Path(d, "runs").glob("*")):
@@ -82,8 +87,10 @@ def load(dirs, seeds=None):
                 continue
             flow = setting(config, "flow")
             mode = metrics.get("mode")
+            if only and mode not in only:
+                continue
             profile = metrics.get("profile", "paper")
-            label = mode if mode in ("sumo-lc2013", "no-overtake") else f"{mode} ({profile})"
+            label = mode if mode in BASELINES else f"{mode} ({profile})"
             groups.setdefault((flow, label), []).append((metrics, timing))
     return groups
 
@@ -160,10 +167,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--targets", choices=("safety", "passes"), default="safety")
     parser.add_argument("--seeds", help="comma-separated seeds to keep (default: all)")
+    parser.add_argument("--baselines", nargs="+", default=[], metavar="DIR",
+                        help="sweeps whose sumo-lc2013 and no-overtake runs only are read")
     parser.add_argument("dirs", nargs="+", metavar="SWEEP_DIR")
     args = parser.parse_args()
     seeds = {float(x) for x in args.seeds.split(",")} if args.seeds else None
     groups = load(args.dirs, seeds)
+    for key, runs in load(args.baselines, seeds, BASELINES).items():
+        groups.setdefault(key, []).extend(runs)
     order = ["single (safe)", "cooperative (safe)", "global (safe)", "sumo-lc2013", "no-overtake",
              "single (paper)", "cooperative (paper)", "global (paper)"]
     print("| flow | mode | seeds | " + " | ".join(h for h, _, _ in COLUMNS) + " |")
