@@ -6,9 +6,8 @@
 
 namespace overtake::control {
 
-int KeepQueueOrder(const std::vector<Selected>& selected, int ego_dir, double gap, formulation::Instance& in) {
+void KeepQueueOrder(const std::vector<Selected>& selected, int ego_dir, double gap, formulation::Instance& in) {
   const int rows = std::min(static_cast<int>(selected.size()), static_cast<int>(in.vehicles.size()));
-  int moved = 0;
   for (int lane : {formulation::kOwnLane, formulation::kOncomingLane}) {
     for (bool with_ego : {true, false}) {
       const double sigma = with_ego ? 1.0 : -1.0;
@@ -32,12 +31,10 @@ int KeepQueueOrder(const std::vector<Selected>& selected, int ego_dir, double ga
           // behind where it was at step j-1.
           f.s[j] = sigma * std::max(limit, sigma * f.s[j - 1]);
           f.v[j] = std::min(f.v[j], l.v[j]);
-          ++moved;
         }
       }
     }
   }
-  return moved;
 }
 
 }  // namespace overtake::control

@@ -18,8 +18,8 @@ namespace overtake::control {
 // and where this moves ŝf(j), v̂f(j) <= v̂l(j) (the follower has closed up and drives at its
 // leader's speed). Applied front to back, so a cap carries down the queue. Rows of `instance`
 // are those of `selected` (BuildInstance's order); only vehicles predicted by regression
-// (not by a shared plan) are moved, and a planned leader caps only at the steps it is in the lane. g: the standstill gap every vehicle keeps (SUMO's minGap).
-// Returns the number of (vehicle, step) values moved.
-int KeepQueueOrder(const std::vector<Selected>& selected, int ego_dir, double gap, formulation::Instance& instance);
+// (not by a shared plan) are moved, and a planned leader caps only at the steps it is in the
+// lane. g: the standstill gap every vehicle keeps (SUMO's minGap).
+void KeepQueueOrder(const std::vector<Selected>& selected, int ego_dir, double gap, formulation::Instance& instance);
 
 }  // namespace overtake::control

@@ -139,7 +139,7 @@ SimulationSettings SettingsFromConfig(config::Config& c) {
   sel.oncoming_followers = c.Integer("control.selection.oncoming_followers", sel.oncoming_followers);
   // H_a by profile (docs/decisions/sim.md, "Why passes fail"): the safe profile projects the slope
   // one step (its passes failed on the noise of a longer projection; its shield keeps the distance
-  // to a braking leader), the paper's profile four (without a shield it needs the braking foreseen).
+  // to a braking leader), the paper's profile keeps the four its runs and tests were measured with.
   v.accel_horizon = c.Integer("cav.accel_horizon", k.profile == control::Profile::kSafe ? 1 : v.accel_horizon);
   control::SafetyModel& m = k.safety;
   m.ego_brake = c.Number("control.safety.ego_brake", -k.limits.a_min);
