@@ -113,21 +113,23 @@ def safety_notes(runs, max_short_aborts):
     return bad
 
 
+def against(bad, groups, flow, label, key, reference, holds, message):
+    """Appends `message` (formatted with own= and ref=, the means over seeds) to `bad` unless
+    holds(own, ref) for the mean of `key` of `label` against that of the `reference` mode."""
+    own, ref = mean_of(groups, flow, label, key), mean_of(groups, flow, reference, key)
+    if own is not None and ref is not None and not holds(own, ref):
+        bad.append(message.format(own=own, ref=ref))
+
+
 def safety_targets(groups, flow, mode, label):
     """Issue 10's targets of one mode at one flow."""
     bad = safety_notes(groups[(flow, label)], 0.02)
-    conflicts = mean_of(groups, flow, label, "conflicts")
-    lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
-    if conflicts is not None and lc_conflicts is not None and conflicts > lc_conflicts:
-        bad.append(f"conflicts {conflicts:.1f} > sumo-lc2013 {lc_conflicts:.1f}")
-    cav = mean_of(groups, flow, label, "mean_speed_cav")
-    lc = mean_of(groups, flow, "sumo-lc2013", "mean_speed_cav")
-    if cav is not None and lc is not None and cav < lc:
-        bad.append(f"CAV speed {cav:.2f} < sumo-lc2013 {lc:.2f}")
-    hdv = mean_of(groups, flow, label, "mean_speed_hdv")
-    ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
-    if hdv is not None and ref and hdv < 0.98 * ref:
-        bad.append(f"HDV speed {hdv:.2f} < 98 % of no-overtake {ref:.2f}")
+    against(bad, groups, flow, label, "conflicts", "sumo-lc2013", lambda o, r: o <= r,
+            "conflicts {own:.1f} > sumo-lc2013 {ref:.1f}")
+    against(bad, groups, flow, label, "mean_speed_cav", "sumo-lc2013", lambda o, r: o >= r,
+            "CAV speed {own:.2f} < sumo-lc2013 {ref:.2f}")
+    against(bad, groups, flow, label, "mean_speed_hdv", "no-overtake", lambda o, r: o >= 0.98 * r,
+            "HDV speed {own:.2f} < 98 % of no-overtake {ref:.2f}")
     ratio = mean_of(groups, flow, label, "success_ratio")
     if mode != "single" and ratio is not None and ratio < 0.8:
         bad.append(f"success ratio {ratio:.3f} < 0.8")
@@ -143,20 +145,16 @@ def pooled_ratio(groups, flow, label):
 def pass_targets(groups, flow, mode, label):
     """Issue 21's targets of one mode at one flow (global mode against sumo-lc2013 too)."""
     bad = safety_notes(groups[(flow, label)], 0.02)
-    hdv = mean_of(groups, flow, label, "mean_speed_hdv")
-    ref = mean_of(groups, flow, "no-overtake", "mean_speed_hdv")
-    if hdv is not None and ref and hdv < 0.99 * ref:
-        bad.append(f"HDV speed {hdv:.2f} < 99 % of no-overtake {ref:.2f}")
+    against(bad, groups, flow, label, "mean_speed_hdv", "no-overtake", lambda o, r: o >= 0.99 * r,
+            "HDV speed {own:.2f} < 99 % of no-overtake {ref:.2f}")
     if mode != "global":
         return bad
-    for key, name, factor in (("mean_speed_cav", "CAV speed", 1.0), ("successes_per_cav", "successes/CAV", 1.0)):
-        own, lc = mean_of(groups, flow, label, key), mean_of(groups, flow, "sumo-lc2013", key)
-        if own is not None and lc is not None and own < factor * lc:
-            bad.append(f"{name} {own:.2f} < sumo-lc2013 {lc:.2f}")
-    conflicts = mean_of(groups, flow, label, "conflicts")
-    lc_conflicts = mean_of(groups, flow, "sumo-lc2013", "conflicts")
-    if conflicts is not None and lc_conflicts is not None and conflicts > 0.5 * lc_conflicts:
-        bad.append(f"conflicts {conflicts:.1f} > half of sumo-lc2013's {lc_conflicts:.1f}")
+    against(bad, groups, flow, label, "mean_speed_cav", "sumo-lc2013", lambda o, r: o >= r,
+            "CAV speed {own:.2f} < sumo-lc2013 {ref:.2f}")
+    against(bad, groups, flow, label, "successes_per_cav", "sumo-lc2013", lambda o, r: o >= r,
+            "successes/CAV {own:.2f} < sumo-lc2013 {ref:.2f}")
+    against(bad, groups, flow, label, "conflicts", "sumo-lc2013", lambda o, r: o <= 0.5 * r,
+            "conflicts {own:.1f} > half of sumo-lc2013's {ref:.1f}")
     ratio = pooled_ratio(groups, flow, label)
     if ratio is not None and ratio < 0.9:
         bad.append(f"success ratio {ratio:.3f} < 0.9")
