@@ -56,6 +56,12 @@ def _dump(dumps, time_s, cav, problems):
     return None
 
 
+def _feasible_without(problem, vehicles, u, lanes):
+    """The check of (u, lanes) on `problem` with `vehicles` (dicts of it) taken out, and that problem."""
+    kept = dict(problem, vehicles=[v for v in problem["vehicles"] if v not in vehicles])
+    return check(Instance.from_dict(kept), u, lanes), kept
+
+
 def _shifted(solution):
     u, lanes = list(solution.u), list(solution.lanes)
     return u[1:] + u[-1:], lanes[1:] + lanes[-1:]
@@ -77,12 +83,10 @@ def classify(pass_problem, committed, backend="bnb"):
         appeared = [v for v in new if v["lane"] == lane]
         if not appeared:
             continue
-        without = dict(committed, vehicles=[v for v in committed["vehicles"] if v not in appeared])
-        if check(Instance.from_dict(without), u, lanes).feasible:
+        if _feasible_without(committed, appeared, u, lanes)[0].feasible:
             return {"cause": cause, "vehicle": " ".join(v["id"] for v in appeared),
                     "violation_m": report.worst_violation}
-    without_new = dict(committed, vehicles=[v for v in committed["vehicles"] if v not in new])
-    left = check(Instance.from_dict(without_new), u, lanes)
+    left, without_new = _feasible_without(committed, new, u, lanes)
     if left.feasible:  # only the new vehicles of both lanes together break it
         return {"cause": "hidden_own_lane" if any(v["lane"] == 0 for v in new) else "new_oncoming",
                 "vehicle": " ".join(v["id"] for v in new), "violation_m": report.worst_violation}

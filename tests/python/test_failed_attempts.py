@@ -34,10 +34,10 @@ def predicted(pass_problem, committed):
     s1 = overtake.ego_positions(overtake.Instance.from_dict(pass_problem), plan.u)[1]
     out = copy.deepcopy(committed)
     out["ego"].update(s=s1, v=plan.u[0], lane=int(plan.lanes[0]))
-    known = {v["id"]: v for v in pass_problem["vehicles"] if v["id"].startswith(("hdv.", "cav."))}
+    known = {v["id"]: v for v in pass_problem["vehicles"] if fa._real(v)}
     vehicles = []
     for v in out["vehicles"]:
-        if not v["id"].startswith(("hdv.", "cav.")):
+        if not fa._real(v):
             vehicles.append(v)
         elif v["id"] in known:
             p = known[v["id"]]
